@@ -265,6 +265,77 @@ fn flanging_wheel_jumps_to_the_flange_with_two_points_in_a_range_of_shifts() {
     );
 }
 
+/// Every overlap of a yawed, flanging wheelset is found at the default 0.5 mm nodes.
+///
+/// The reference is independent of the nodal search: Newton on Eq. 5 started from a dense grid
+/// of guesses (every 1 mm of the wheel, five wheel angles up to ±0.12 rad, the rail point
+/// under it), keeping each converged point in overlap. At 45 mrad yaw a flange contact leads
+/// the axle plane by 40 mm (θ ≈ 0.1 rad); a lead computed from the rail's slope under the
+/// circle's lowest point misjudged the gap there by 0.5 mm and missed overlaps of 55 µm
+/// (found in a yawed flange climb, issue 11). Bound on the penetration difference: 1e-9 m,
+/// both sides converge Newton to 1e-12.
+#[test]
+fn yawed_flange_overlaps_are_all_detected() {
+    let g = manchester();
+    let mut search = ContactSearch::new(g.clone(), &SearchParams::default()).unwrap();
+    let mut found = WheelContacts::new();
+    let (mut checked, mut flange) = (0, 0);
+    for &y in &[0.006, 0.007, 0.008, 0.009] {
+        for &yaw in &[-0.045, -0.02, 0.02, 0.045] {
+            for &press in &[2e-5, 1e-4] {
+                let pose = pressed(&g, y, yaw, press);
+                let frame = g.frame(&pose);
+                for side in Side::BOTH {
+                    // the reference: Newton from a dense grid of guesses
+                    let mut reference: Vec<(f64, f64, f64)> = Vec::new();
+                    let (lo, hi) = g.wheel(side).curve.range();
+                    let mut s = lo;
+                    while s <= hi {
+                        for &angle in &[-0.12, -0.06, 0.0, 0.06, 0.12] {
+                            let guess = SurfaceParams {
+                                s_wheel: s,
+                                angle_wheel: angle,
+                                x_rail: frame.center.x + 0.46 * angle,
+                                s_rail: s,
+                            };
+                            if let Ok((p, _)) = search.refine(side, &frame, &guess)
+                                && p.penetration > 0.0
+                                && !reference.iter().any(|q| (q.0 - p.s_wheel).abs() < 2e-4)
+                            {
+                                reference.push((p.s_wheel, p.penetration, p.contact_angle));
+                            }
+                        }
+                        s += 1e-3;
+                    }
+                    search.minima_within(side, &frame, 0.0, &mut found).unwrap();
+                    for &(s_ref, pen_ref, angle) in &reference {
+                        let hit = found.iter().find(|p| (p.s_wheel - s_ref).abs() < 2e-4);
+                        let Some(hit) = hit else {
+                            panic!(
+                                "y={y} yaw={yaw} press={press} {side:?}: the overlap of {pen_ref:.3e} m \
+                                 at s_w={s_ref:.5} m was not detected (found {found:?})"
+                            );
+                        };
+                        assert!(
+                            (hit.penetration - pen_ref).abs() < 1e-9,
+                            "y={y} yaw={yaw} {side:?}: {} vs {pen_ref}",
+                            hit.penetration
+                        );
+                        checked += 1;
+                        flange += usize::from(angle.abs() > 1.0);
+                    }
+                }
+            }
+        }
+    }
+    // every pose and wheel has its point, and the flanging wheel is on its flange (> 57 deg)
+    assert!(checked >= 2 * 32, "only {checked} reference points");
+    assert!(
+        flange >= 10,
+        "only {flange} flange points (12 at this commit)"
+    );
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
     #[test]

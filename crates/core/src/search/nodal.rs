@@ -4,14 +4,25 @@
 //!
 //! The wheel is discretised into circles at uniformly spaced lateral nodes $s_i$; the rail into
 //! a table of its canted head height $H(u)$ over a uniform lateral coordinate $u$ toward the
-//! field side. For each wheel circle the **vertical** separation to the rail is taken at the
-//! circle's lowest point, corrected for yaw: with yaw ψ the circle is tilted in plan, so moving
-//! by an angle θ along it shifts the point laterally by $\partial Y/\partial\theta = r\sin\psi$
-//! (times cos φ); over a sloping rail ($H_Y = dH/dY$) the vertical gap
-//! $g(\theta) \approx g_0 - H_Y\,r\sin\psi\,\theta + \tfrac12 r\cos\phi\,\theta^2$ is least at
-//! $\theta^* = H_Y \sin\psi/\cos\phi$, where it is $g_0 - \tfrac12 r\cos\phi\,\theta^{*2}$ (the
-//! contact-point lead of a yawed wheel, largest on the flange). No profile derivatives are
-//! used, as in nodal searches generally.
+//! field side. For each wheel circle the **vertical** separation to the rail is taken at the one
+//! point of the circle that can touch a rail running along the track's X axis: the point of
+//! the wheel's *contact locus* (trace line; e.g. Vollebregt, Vehicle System Dynamics 60 (2022)
+//! 1253-1291, Sec. 3). A rail prismatic along X has normals with no X component, and at a
+//! contact the wheel's normal is the rail's, so the contact lies where the wheel's normal has no
+//! track-X component. On the circle of radius $r(l)$ at wheelset lateral coordinate $l$, the
+//! point at angle θ is $(r\sin\theta, l, -r\cos\theta)$ in the wheelset frame and its normal
+//! is along $(-\sin\theta, r_l, \cos\theta)$, $r_l = dr/dl$ (the wheel profile's slope, exact
+//! from its spline). With $a_j = (A e_j)_X$ the track-X components of the wheelset axes, the
+//! condition $-a_0\sin\theta + a_1 r_l + a_2\cos\theta = 0$ has the closed-form solution
+//! $$\theta = \varphi + \arcsin\frac{a_1 r_l}{R},\qquad R = \sqrt{a_0^2 + a_2^2},\quad
+//! \tan\varphi = a_2 / a_0,$$
+//! so $\theta \approx -r_l \sin\psi$ for yaw ψ (the contact-point lead of a yawed wheel:
+//! about 0.1 rad and 40 mm on a 65 deg flange at 45 mrad), and θ = 0 without yaw. The locus
+//! depends on the wheel alone, so it is exact however the rail's slope changes under the
+//! circle (a gauge corner of 13 mm radius turns by tens of degrees over the 2 mm the point
+//! moves laterally); the vertical gap along it is least where the wheel touches, and is
+//! negative exactly where it overlaps. Only the wheel profile's slope is used, no rail
+//! derivatives.
 //!
 //! Accuracy: the discrete minimum lies within one node spacing of the true one; its gap is a
 //! vertical, not a normal, distance (equal at zero gap), and within about $h^2\kappa/8$ of the
@@ -176,9 +187,9 @@ impl RailTable {
         })
     }
 
-    /// (height, dH/du, s) at `u`, or None outside the head (also for a NaN or infinite `u`).
+    /// (height, s) at `u`, or None outside the head (also for a NaN or infinite `u`).
     #[inline]
-    fn at(&self, u: f64) -> Option<(f64, f64, f64)> {
+    fn at(&self, u: f64) -> Option<(f64, f64)> {
         let t = (u - self.u0) * self.inv_du;
         // The range test is done in f64, before the cast: `t as usize` saturates for a huge
         // `t` (a pose far off the track), and `j + 1` would then wrap to 0.
@@ -193,7 +204,7 @@ impl RailTable {
         let w = t - j as f64;
         let (h0, h1) = (self.height[j], self.height[j + 1]);
         let s = self.s[j] + w * (self.s[j + 1] - self.s[j]);
-        Some((h0 + w * (h1 - h0), (h1 - h0) * self.inv_du, s))
+        Some((h0 + w * (h1 - h0), s))
     }
 }
 
@@ -206,11 +217,15 @@ pub const MAX_PROFILE_WIDTH: f64 = 0.5;
 /// Cap on the fine samples of the canted rail curve and on the rail table cells.
 const MAX_FINE_SAMPLES: usize = 1_000_000;
 
-/// Wheel nodes of one wheel: lateral coordinate and radius.
+/// Wheel nodes of one wheel: lateral coordinate, radius and the profile's slope there.
 #[derive(Clone, Debug, Default)]
 struct WheelNodes {
+    /// Profile lateral coordinate [m].
     s: Vec<f64>,
+    /// Rolling radius of the circle [m].
     radius: Vec<f64>,
+    /// dr/ds of the profile [-] (the sign of its own lateral coordinate).
+    slope: Vec<f64>,
 }
 
 /// The nodal search with its preallocated tables and scratch (no allocation per call).
@@ -220,7 +235,6 @@ pub struct NodalSearch {
     wheel: [WheelNodes; 2],
     rail: [RailTable; 2],
     gap: [Vec<f64>; 2],
-    slope: [Vec<f64>; 2],
 }
 
 impl NodalSearch {
@@ -254,22 +268,20 @@ impl NodalSearch {
             let nodes = &mut wheel[side.index()];
             for i in 0..=n {
                 let s = lo + (hi - lo) * i as f64 / n as f64;
+                let p = w.curve.spline.eval_unchecked(s, &mut hint);
                 nodes.s.push(s);
-                nodes
-                    .radius
-                    .push(r0 + w.curve.spline.eval_unchecked(s, &mut hint).value);
+                nodes.radius.push(r0 + p.value);
+                nodes.slope.push(p.slope);
             }
             rail.push(RailTable::new(geom, side, params.rail_spacing)?);
         }
         let rail: [RailTable; 2] = rail.try_into().expect("two sides");
         let gap = [vec![0.0; wheel[0].s.len()], vec![0.0; wheel[1].s.len()]];
-        let slope = gap.clone();
         Ok(Self {
             params: *params,
             wheel,
             rail,
             gap,
-            slope,
         })
     }
 
@@ -313,51 +325,46 @@ impl NodalSearch {
         side: Side,
         frame: &WheelsetFrame,
     ) -> &[f64] {
-        self.fill(geom, side, frame, f64::INFINITY);
+        self.fill(geom, side, frame);
         &self.gap[side.index()]
     }
 
-    /// Fills the lowest-point (θ = 0) gap and rail slope of every node of `side`, in a tight loop.
-    ///
-    /// With yaw, the correction is then applied to every node where it can matter: where its
-    /// bound $r (H_Y \tan\psi)^2/2$ exceeds 0.1 µm (well below the nodal discretisation
-    /// error) and could bring the node within `window`. On the tread (small rail slope) it is
-    /// negligible and skipped; on the flange it moves the minimum by millimetres at large yaw.
-    fn fill(&mut self, geom: &ContactGeometry, side: Side, frame: &WheelsetFrame, window: f64) {
+    /// Fills the vertical gap of every node of `side` at its contact-locus point (module
+    /// docs), in one tight loop: without yaw the lowest point of the circle (θ = 0), with yaw
+    /// the closed-form θ of the locus. No rail derivative and no iteration.
+    fn fill(&mut self, geom: &ContactGeometry, side: Side, frame: &WheelsetFrame) {
         let pass = Pass::new(geom, side, frame);
         let k = side.index();
         let a = &pass.rot;
         let nodes = &self.wheel[k];
         let rail = &self.rail[k];
         let gap = &mut self.gap[k];
-        // θ = 0: the point c + l A e_Y - r A e_Z (summed in the order of `Circle::gap_at`, so
-        // that the yaw correction below can start from these values)
         let (cy, cz) = (pass.center[1], pass.center[2]);
-        let slope = &mut self.slope[k];
-        for i in 0..nodes.s.len() {
-            let l = pass.sigma * (pass.wheel_offset + nodes.s[i]);
-            let r = nodes.radius[i];
-            let y = cy + l * a[1][1] - r * a[2][1];
-            let z = cz + l * a[1][2] - r * a[2][2];
-            let u = pass.sigma * (y - pass.offsets.0) - pass.rail_offset;
-            (gap[i], slope[i]) = match rail.at(u) {
-                Some((h, h_u, _)) => (z - (h + pass.offsets.1), h_u),
-                None => (f64::INFINITY, 0.0),
-            };
-        }
         if pass.yawed {
-            let tan_yaw = a[0][1].abs() / a[2][2];
-            for i in 0..nodes.s.len() {
-                // the local slope raised by half (plus 0.02) covers one that steepens along
-                // the circle
-                let t = (1.5 * slope[i].abs() + 0.02).min(MAX_RAIL_SLOPE) * tan_yaw;
-                let bound = 0.5 * nodes.radius[i] * t * t;
-                if bound > 1e-7 && gap[i] - bound < window {
-                    // gap[i] is finite here; the θ = 0 values are those just computed
-                    let h_y = (pass.sigma * slope[i]).clamp(-MAX_RAIL_SLOPE, MAX_RAIL_SLOPE);
-                    let circle = Circle::new(nodes, &pass, i);
-                    gap[i] = circle.yaw_minimum(rail, &pass, (gap[i], h_y, 0.0, 0.0)).0;
-                }
+            // the point b + r (sin θ A e_X - cos θ A e_Z), b = c + l A e_Y, summed in the order
+            // of `Circle::gap_at` (so that `node_gap` reproduces these values); X is not needed
+            for (i, g) in gap.iter_mut().enumerate() {
+                let l = pass.sigma * (pass.wheel_offset + nodes.s[i]);
+                let r = nodes.radius[i];
+                let (st, ct) = pass.locus(pass.sigma * nodes.slope[i]);
+                let y = (cy + l * a[1][1]) + r * (st * a[0][1] - ct * a[2][1]);
+                let z = (cz + l * a[1][2]) + r * (st * a[0][2] - ct * a[2][2]);
+                let u = pass.sigma * (y - pass.offsets.0) - pass.rail_offset;
+                *g = rail
+                    .at(u)
+                    .map_or(f64::INFINITY, |(h, _)| z - (h + pass.offsets.1));
+            }
+        } else {
+            // θ = 0: the point c + l A e_Y - r A e_Z
+            for (i, g) in gap.iter_mut().enumerate() {
+                let l = pass.sigma * (pass.wheel_offset + nodes.s[i]);
+                let r = nodes.radius[i];
+                let y = cy + l * a[1][1] - r * a[2][1];
+                let z = cz + l * a[1][2] - r * a[2][2];
+                let u = pass.sigma * (y - pass.offsets.0) - pass.rail_offset;
+                *g = rail
+                    .at(u)
+                    .map_or(f64::INFINITY, |(h, _)| z - (h + pass.offsets.1));
             }
         }
     }
@@ -373,7 +380,7 @@ impl NodalSearch {
         out: &mut ArrayVec<NodalMinimum, MAX_MINIMA>,
     ) {
         out.clear();
-        self.fill(geom, side, frame, max_gap);
+        self.fill(geom, side, frame);
         let pass = Pass::new(geom, side, frame);
         let k = side.index();
         let g = &self.gap[k];
@@ -424,7 +431,7 @@ impl NodalSearch {
         }
         found.sort_unstable_by(|a, b| a.1.0.total_cmp(&b.1.0));
         for &(i, (gap, theta, x, u)) in found.iter().take(MAX_MINIMA) {
-            let s_rail = self.rail[k].at(u).map_or(0.0, |v| v.2);
+            let s_rail = self.rail[k].at(u).map_or(0.0, |v| v.1);
             out.push(NodalMinimum {
                 node: i,
                 s_wheel: self.wheel[k].s[i],
@@ -446,8 +453,13 @@ fn node_gap(
     i: usize,
 ) -> Option<(f64, f64, f64, f64)> {
     let circle = Circle::new(nodes, pass, i);
-    let first = circle.gap_at(rail, pass, 0.0, 1.0)?;
-    Some(circle.yaw_minimum(rail, pass, first))
+    let (st, ct) = if pass.yawed {
+        pass.locus(pass.sigma * nodes.slope[i])
+    } else {
+        (0.0, 1.0)
+    };
+    let (gap, x, u) = circle.gap_at(rail, pass, st, ct)?;
+    Some((gap, st.atan2(ct), x, u))
 }
 
 /// The circle of wheel node i: the point at angle θ is b + r (sin θ A e_X - cos θ A e_Z).
@@ -471,69 +483,23 @@ impl Circle {
         }
     }
 
-    /// (vertical gap, rail slope dH/dY (capped), X, u) of the point at sin θ = `st`,
+    /// (vertical gap, X, u) of the point at sin θ = `st`,
     /// cos θ = `ct`, or None where no rail lies under it.
     #[inline]
-    fn gap_at(
-        &self,
-        rail: &RailTable,
-        pass: &Pass,
-        st: f64,
-        ct: f64,
-    ) -> Option<(f64, f64, f64, f64)> {
+    fn gap_at(&self, rail: &RailTable, pass: &Pass, st: f64, ct: f64) -> Option<(f64, f64, f64)> {
         let (a, b, r) = (&pass.rot, &self.b, self.r);
         let x = b[0] + r * (st * a[0][0] - ct * a[2][0]);
         let y = b[1] + r * (st * a[0][1] - ct * a[2][1]);
         let z = b[2] + r * (st * a[0][2] - ct * a[2][2]);
         let u = pass.sigma * (y - pass.offsets.0) - pass.rail_offset;
-        rail.at(u).map(|(h, h_u, _)| {
-            let h_y = (pass.sigma * h_u).clamp(-MAX_RAIL_SLOPE, MAX_RAIL_SLOPE);
-            (z - (h + pass.offsets.1), h_y, x, u)
-        })
-    }
-
-    /// From the θ = 0 values `first` = (gap, dH/dY, X, u): the least vertical gap over θ, as
-    /// (gap, θ*, X*, u*).
-    #[inline]
-    fn yaw_minimum(
-        &self,
-        rail: &RailTable,
-        pass: &Pass,
-        first: (f64, f64, f64, f64),
-    ) -> (f64, f64, f64, f64) {
-        let (a, r) = (&pass.rot, self.r);
-        let (gap0, h_y0, x0, u0) = first;
-        let mut best = (gap0, 0.0, x0, u0);
-        if pass.yawed {
-            // yaw moves the point laterally along the circle: minimise the vertical gap over θ
-            // by two safeguarded Newton steps, each checked against the rail table
-            let (mut theta, mut h_y) = (0.0f64, h_y0);
-            for _ in 0..2 {
-                let (st, ct) = sin_cos_small(theta);
-                let dz = r * (st * a[2][2] + ct * a[0][2]);
-                let dy = r * (ct * a[0][1] + st * a[2][1]);
-                let d2z = r * (ct * a[2][2] - st * a[0][2]);
-                theta -= (dz - h_y * dy) / d2z;
-                if theta.abs() > 0.5 {
-                    break;
-                }
-                let (st, ct) = sin_cos_small(theta);
-                let Some((g, hy, x, u)) = self.gap_at(rail, pass, st, ct) else {
-                    break;
-                };
-                h_y = hy;
-                if g < best.0 {
-                    best = (g, theta, x, u);
-                }
-            }
-        }
-        best
+        rail.at(u).map(|(h, _)| (z - (h + pass.offsets.1), x, u))
     }
 }
 
-/// Rail slopes steeper than this (tan 80 deg) are capped in the yaw correction: no wheel
-/// flange is that steep, and on a near-vertical face a vertical gap means nothing.
-const MAX_RAIL_SLOPE: f64 = 5.671_281_819_617_709;
+/// Largest |sin(θ - φ)| of a contact-locus point (module docs): sin 0.5, the half-angle of
+/// the circle's arc a contact can lead by. A wheel surface slope times tan ψ beyond it (a
+/// near-vertical flange back at large yaw) is capped there.
+const MAX_LOCUS_SIN: f64 = 0.479_425_538_604_203;
 
 /// Per-call constants of a nodal pass over one wheel.
 struct Pass {
@@ -546,6 +512,10 @@ struct Pass {
     rail_offset: f64,
     offsets: (f64, f64),
     yawed: bool,
+    /// a_1 / R of the contact locus, R = hypot(a_0, a_2) (module docs).
+    locus_a1_r: f64,
+    /// (sin φ, cos φ) of the contact locus.
+    locus_phi: (f64, f64),
 }
 
 impl Pass {
@@ -553,6 +523,8 @@ impl Pass {
         let k = side.index();
         let (dy, dz) = geom.track.offsets[k].eval(frame.center.x);
         let m = &frame.rot;
+        // a_0 = (A e_X)_X is cos ψ (> 0.87 within the yaw limit), so R > 0
+        let locus_r = m[(0, 0)].hypot(m[(0, 2)]);
         Self {
             k,
             sigma: side.sign(),
@@ -566,17 +538,20 @@ impl Pass {
             rail_offset: geom.rail_offset[k],
             offsets: (dy[0], dz[0]),
             yawed: m[(1, 0)].abs() > 1e-12,
+            locus_a1_r: m[(0, 1)] / locus_r,
+            locus_phi: (m[(0, 2)] / locus_r, m[(0, 0)] / locus_r),
         }
     }
-}
 
-/// sin and cos of a small angle (|θ| <= 0.5) by their Taylor series to 1e-7 relative.
-#[inline]
-fn sin_cos_small(t: f64) -> (f64, f64) {
-    let t2 = t * t;
-    let s = t * (1.0 - t2 / 6.0 * (1.0 - t2 / 20.0 * (1.0 - t2 / 42.0)));
-    let c = 1.0 - t2 / 2.0 * (1.0 - t2 / 12.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0)));
-    (s, c)
+    /// (sin θ, cos θ) of the contact-locus point of a circle whose radius changes with the
+    /// wheelset lateral coordinate at `r_l` = dr/dl (module docs): θ = φ + asin(a_1 r_l / R).
+    #[inline]
+    fn locus(&self, r_l: f64) -> (f64, f64) {
+        let sd = (self.locus_a1_r * r_l).clamp(-MAX_LOCUS_SIN, MAX_LOCUS_SIN);
+        let cd = (1.0 - sd * sd).sqrt();
+        let (sp, cp) = self.locus_phi;
+        (sd * cp + cd * sp, cd * cp - sd * sp)
+    }
 }
 
 /// Adds minimum `i`, keeping the lowest 64 if there are more.

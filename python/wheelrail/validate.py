@@ -1684,8 +1684,10 @@ def case_flange_climb(ctx: Context) -> CaseResult:
             "the excess normal force throws the wheelset up and back toward the track centre, "
             f"and at 0.13 s its wheel is {'off the rail' if f.true_penetration[i13, 1] <= 0 else 'barely in contact'} "
             f"(true overlap {f.true_penetration[i13, 1] * 1e3:.2f} mm) instead of sunk into it. "
-            "It does miss real overlap, but briefly: at most "
-            f"{hidden * 1e3:.2f} mm, at {t_hidden:.4f} s, while it sees no contact at all")
+            + (f"It does miss real overlap, but briefly: at most {hidden * 1e3:.2f} mm, at "
+               f"{t_hidden:.4f} s, while it sees no contact at all" if hidden > 0.0 else
+               "It never misses real overlap: whenever it sees no left contact, the on-line "
+               "search finds none either"))
     if bad:
         res.notes.append("Does not agree: " + "; ".join(f"({i + 1}) {b}" for i, b in enumerate(bad))
                          + ".")

@@ -51,7 +51,7 @@ pub fn table(cfg: &SimConfig) -> Arc<ContactTable> {
     Arc::new(generate_table(&geom, cfg, false).expect("table"))
 }
 
-/// The states after every step of an on-line run of `cfg` between `t_from` and `t_to` [s]
+/// The states after every step of an on-line run of `cfg` between `t_from` and `t_to` \[s\]
 /// (the on-line mode is the reference trajectory).
 pub fn run_states(cfg: &SimConfig, t_from: f64, t_to: f64) -> Vec<State> {
     let geom = geometry(cfg).expect("geometry");
@@ -66,7 +66,7 @@ pub fn run_states(cfg: &SimConfig, t_from: f64, t_to: f64) -> Vec<State> {
     states
 }
 
-/// A simulation of `cfg` in `mode` advanced to `t` [s] (a checkpoint to restart from).
+/// A simulation of `cfg` in `mode` advanced to `t` \[s\] (a checkpoint to restart from).
 pub fn simulation_at(
     cfg: &SimConfig,
     mode: ContactMode,

@@ -7,6 +7,7 @@ scripts/setup.sh
 
 echo "== cargo fmt"; cargo fmt --all -- --check
 echo "== cargo clippy"; cargo clippy --workspace --all-targets -- -D warnings
+echo "== cargo doc (warnings are errors)"; scripts/doc.sh -q
 echo "== cargo test"; cargo test --workspace
 echo "== benches (one pass each, test mode)"; cargo test --workspace --benches -q
 echo "== pytest"; .venv/bin/python -m pytest -q python/tests

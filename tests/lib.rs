@@ -154,7 +154,7 @@ pub fn flange_climb() -> Result<Values, String> {
     Ok(v)
 }
 
-/// Shifts [m] of the Manchester geometry set, at least 0.2 mm from every contact jump of the
+/// Shifts \[m\] of the Manchester geometry set, at least 0.2 mm from every contact jump of the
 /// files' geometry (left-wheel jumps near 0.24, 5.0 and 6.3 mm).
 pub const MANCHESTER_Y: [f64; 8] = [0.0, 1e-3, 2e-3, 3e-3, 4e-3, 5.5e-3, 7e-3, 9e-3];
 

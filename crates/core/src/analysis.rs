@@ -128,7 +128,7 @@ pub struct GeometryCurves {
 pub struct ContactJump {
     /// Index i of the interval `[y[i], y[i+1]]` holding the jump.
     pub index: usize,
-    /// Lateral shift of the jump \[m\], to within (y[i+1] - y[i]) / 2^(JUMP_BISECTIONS + 1).
+    /// Lateral shift of the jump \[m\], to within (y\[i+1\] - y\[i\]) / 2^(JUMP_BISECTIONS + 1).
     pub y: f64,
     /// Wheel contact position just before the jump (at the lower y) \[m\].
     pub s_wheel_before: f64,

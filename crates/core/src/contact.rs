@@ -20,23 +20,23 @@ use crate::units::Side;
 pub struct ContactPoint {
     /// Which wheel/rail pair.
     pub side: Side,
-    /// Wheel lateral surface parameter $s^w_1$ [m] (profile coordinate, + toward the field side).
+    /// Wheel lateral surface parameter $s^w_1$ \[m\] (profile coordinate, + toward the field side).
     pub s_wheel: f64,
-    /// Wheel circumferential surface parameter $s^w_2$ [rad]: angle about the axle from the
+    /// Wheel circumferential surface parameter $s^w_2$ \[rad\]: angle about the axle from the
     /// point straight below it in the wheelset intermediate frame, + toward the front (+X).
     pub angle_wheel: f64,
-    /// Rail lateral surface parameter $s^r_2$ [m] (profile coordinate, + toward the field side).
+    /// Rail lateral surface parameter $s^r_2$ \[m\] (profile coordinate, + toward the field side).
     pub s_rail: f64,
-    /// Rail longitudinal surface parameter $s^r_1$ [m]: track X of the contact point; relative
+    /// Rail longitudinal surface parameter $s^r_1$ \[m\]: track X of the contact point; relative
     /// to the wheelset centre it is the longitudinal offset of the contact due to yaw.
     pub x_rail: f64,
-    /// Contact point on the rail surface, track frame [m].
+    /// Contact point on the rail surface, track frame \[m\].
     pub position: [f64; 3],
     /// Unit contact normal of the rail surface (rail -> wheel), track frame [-].
     pub normal: [f64; 3],
-    /// Rolling radius at the contact point, $r_0 + f_w(s_w)$ [m], e.g. 0.46 m.
+    /// Rolling radius at the contact point, $r_0 + f_w(s_w)$ \[m\], e.g. 0.46 m.
     pub rolling_radius: f64,
-    /// Contact angle δ [rad]: angle of the normal from the vertical, + leaning toward the track
+    /// Contact angle δ \[rad\]: angle of the normal from the vertical, + leaning toward the track
     /// centre (flange contact large and positive).
     pub contact_angle: f64,
     /// Lateral curvature of the wheel profile at the point, + where the wheel is convex toward
@@ -45,7 +45,7 @@ pub struct ContactPoint {
     /// Lateral curvature of the rail profile at the point, + where the rail is convex toward
     /// the wheel [1/m] (a new rail head is positive).
     pub curvature_rail: f64,
-    /// Penetration (Eq. 6) [m]: + overlap, - gap.
+    /// Penetration (Eq. 6) \[m\]: + overlap, - gap.
     pub penetration: f64,
 }
 
@@ -61,7 +61,7 @@ pub struct RigidWheelContact {
 }
 
 impl RigidWheelContact {
-    /// Gap at the second-point candidate [m], +infinity when there is none.
+    /// Gap at the second-point candidate \[m\], +infinity when there is none.
     pub fn second_gap(&self) -> f64 {
         self.second.map_or(f64::INFINITY, |p| -p.penetration)
     }
@@ -71,13 +71,13 @@ impl RigidWheelContact {
 /// the vertical position and roll at which both wheels touch their rails without indentation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RigidContact {
-    /// Wheelset lateral shift [m] (+ left).
+    /// Wheelset lateral shift \[m\] (+ left).
     pub y: f64,
-    /// Wheelset yaw angle ψ [rad].
+    /// Wheelset yaw angle ψ \[rad\].
     pub yaw: f64,
-    /// Wheelset vertical position [m] (+ up, 0 in the centred rest position).
+    /// Wheelset vertical position \[m\] (+ up, 0 in the centred rest position).
     pub z: f64,
-    /// Wheelset roll angle φ [rad] (+ lifts the left wheel).
+    /// Wheelset roll angle φ \[rad\] (+ lifts the left wheel).
     pub roll: f64,
     /// Per wheel, index 0 right, 1 left.
     pub wheels: [RigidWheelContact; 2],

@@ -101,9 +101,9 @@ pub enum ProfileError {
     NotFinite {
         /// Index of the point.
         index: usize,
-        /// Lateral coordinate [m].
+        /// Lateral coordinate \[m\].
         s: f64,
-        /// Height or radius increment [m].
+        /// Height or radius increment \[m\].
         f: f64,
     },
     /// The lateral coordinate does not increase strictly (duplicate or decreasing `s`).
@@ -115,9 +115,9 @@ pub enum ProfileError {
         index: usize,
         /// Index of the point before it.
         prev_index: usize,
-        /// Lateral coordinate of the point before [m].
+        /// Lateral coordinate of the point before \[m\].
         s_prev: f64,
-        /// Lateral coordinate of the offending point [m].
+        /// Lateral coordinate of the offending point \[m\].
         s: f64,
     },
     /// The profile curve turns back on itself laterally, so it is not a function of `s`.
@@ -127,17 +127,17 @@ pub enum ProfileError {
     FoldsBack {
         /// Index of the point where the direction reverses.
         index: usize,
-        /// Lateral coordinate there [m].
+        /// Lateral coordinate there \[m\].
         s: f64,
     },
     /// Evaluation outside the profile's lateral range.
     #[error("lateral coordinate s = {s} m is outside the profile range [{min}, {max}] m")]
     OutOfRange {
-        /// Requested coordinate [m].
+        /// Requested coordinate \[m\].
         s: f64,
-        /// Lowest valid coordinate [m].
+        /// Lowest valid coordinate \[m\].
         min: f64,
-        /// Highest valid coordinate [m].
+        /// Highest valid coordinate \[m\].
         max: f64,
     },
     /// A wheel profile whose flange lies on the field side of the taping line: the points
@@ -149,9 +149,9 @@ pub enum ProfileError {
          WheelProfile::from_points_mirrored)"
     )]
     Mirrored {
-        /// Lateral coordinate of the highest point [m] (> 0).
+        /// Lateral coordinate of the highest point \[m\] (> 0).
         s_tip: f64,
-        /// Its height above the profile value nearest the taping line [m].
+        /// Its height above the profile value nearest the taping line \[m\].
         rise: f64,
     },
     /// An unknown built-in profile name.
@@ -208,27 +208,27 @@ pub enum ContactError {
     OutOfProfile {
         /// `"wheel"` or `"rail"`.
         surface: &'static str,
-        /// Surface parameter reached [m].
+        /// Surface parameter reached \[m\].
         s: f64,
-        /// Lowest valid value [m].
+        /// Lowest valid value \[m\].
         min: f64,
-        /// Highest valid value [m].
+        /// Highest valid value \[m\].
         max: f64,
     },
     /// The Jacobian of the contact equations is singular (e.g. conformal surfaces).
     #[error("contact Jacobian is singular at s_wheel = {s_wheel} m, s_rail = {s_rail} m")]
     SingularJacobian {
-        /// Wheel lateral surface parameter [m].
+        /// Wheel lateral surface parameter \[m\].
         s_wheel: f64,
-        /// Rail lateral surface parameter [m].
+        /// Rail lateral surface parameter \[m\].
         s_rail: f64,
     },
     /// The rigid contact (Eq. 8) solver found no pose where both wheels touch.
     #[error("rigid contact not found at y = {y} m, yaw = {yaw} rad: {reason}")]
     RigidNotFound {
-        /// Lateral shift [m].
+        /// Lateral shift \[m\].
         y: f64,
-        /// Yaw angle [rad].
+        /// Yaw angle \[rad\].
         yaw: f64,
         /// Why.
         reason: &'static str,
@@ -265,9 +265,9 @@ pub enum TableError {
     /// returned (or a file holds) a NaN or misplaced infinite value.
     #[error("contact table node at y = {y} m, yaw = {yaw} rad: {source}")]
     Node {
-        /// Lateral shift of the node [m].
+        /// Lateral shift of the node \[m\].
         y: f64,
-        /// Yaw angle of the node [rad].
+        /// Yaw angle of the node \[rad\].
         yaw: f64,
         /// The solver's error, or the invalid field.
         source: Box<Error>,

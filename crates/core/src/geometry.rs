@@ -62,9 +62,9 @@ use crate::units::Side;
 pub struct Wheelset {
     /// Wheel profiles, index 0 right, 1 left (they may differ, e.g. one worn wheel).
     pub wheels: [WheelProfile; 2],
-    /// Nominal rolling radius $r_0$ of each wheel at its taping line [m], e.g. 0.46 m.
+    /// Nominal rolling radius $r_0$ of each wheel at its taping line \[m\], e.g. 0.46 m.
     pub nominal_radius: [f64; 2],
-    /// Distance between the flange back faces [m], e.g. 1.360 m.
+    /// Distance between the flange back faces \[m\], e.g. 1.360 m.
     pub flange_back_spacing: f64,
 }
 
@@ -114,7 +114,7 @@ impl Wheelset {
     }
 
     /// Lateral distance $d_k$ of wheel `side`'s taping line (profile `s = 0`) from the wheelset
-    /// centre [m]: half the flange back spacing plus the flange-back-to-taping-line distance.
+    /// centre \[m\]: half the flange back spacing plus the flange-back-to-taping-line distance.
     #[inline]
     pub fn taping_line_offset(&self, side: Side) -> f64 {
         0.5 * self.flange_back_spacing - self.wheels[side.index()].flange_back
@@ -123,14 +123,14 @@ impl Wheelset {
 
 /// A smooth offset of one rail along the track, e.g. to start a wheel on its flange top.
 ///
-/// Each offset is a cubic spline over the track coordinate `x` [m]; outside the spline's range it
+/// Each offset is a cubic spline over the track coordinate `x` \[m\]; outside the spline's range it
 /// stays at the end value (explicit constant extrapolation), so a ramp given over [x0, x1]
 /// holds its end values before and after.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RailOffset {
-    /// Lateral offset Δy(x) [m] (+ to the left, in track Y).
+    /// Lateral offset Δy(x) \[m\] (+ to the left, in track Y).
     pub lateral: Option<CubicSpline>,
-    /// Vertical offset Δz(x) [m] (+ up).
+    /// Vertical offset Δz(x) \[m\] (+ up).
     pub vertical: Option<CubicSpline>,
 }
 
@@ -174,11 +174,11 @@ impl RailOffset {
 pub struct Track {
     /// Rail profiles, index 0 right, 1 left.
     pub rails: [RailProfile; 2],
-    /// Track gauge between the gauge points [m], e.g. 1.435 m.
+    /// Track gauge between the gauge points \[m\], e.g. 1.435 m.
     pub gauge: f64,
     /// Rail cant (inclination toward the track centre) as tan of the angle [-], e.g. 1/40.
     pub cant: f64,
-    /// Depth of the gauge points below the top of the canted rail [m] (default 0.014 m).
+    /// Depth of the gauge points below the top of the canted rail \[m\] (default 0.014 m).
     pub gauge_depth: f64,
     /// Offsets of each rail along the track (default none).
     pub offsets: [RailOffset; 2],
@@ -213,7 +213,7 @@ impl Track {
         })
     }
 
-    /// Sets the gauge-point depth below the top of rail [m].
+    /// Sets the gauge-point depth below the top of rail \[m\].
     pub fn with_gauge_depth(mut self, depth: f64) -> Result<Self, ParamError> {
         ensure_param(
             depth.is_finite() && depth > 0.0 && depth < 0.05,
@@ -335,15 +335,15 @@ pub struct ContactGeometry {
     pub wheelset: Wheelset,
     /// The track.
     pub track: Track,
-    /// Lateral distance $d^r_k$ of each rail profile origin from the centreline [m].
+    /// Lateral distance $d^r_k$ of each rail profile origin from the centreline \[m\].
     pub rail_offset: [f64; 2],
-    /// Lateral distance $d_k$ of each wheel's taping line from the wheelset centre [m].
+    /// Lateral distance $d_k$ of each wheel's taping line from the wheelset centre \[m\].
     pub wheel_offset: [f64; 2],
-    /// Height of the top of each canted rail above its profile origin [m] (>= 0).
+    /// Height of the top of each canted rail above its profile origin \[m\] (>= 0).
     pub rail_top: [f64; 2],
     /// sin and cos of the cant angle.
     cant_sin_cos: (f64, f64),
-    /// Height of the wheelset centre in the centred rest position [m] (set by the rigid solver).
+    /// Height of the wheelset centre in the centred rest position \[m\] (set by the rigid solver).
     pub rest_height: f64,
 }
 
@@ -481,7 +481,7 @@ impl ContactGeometry {
         }
     }
 
-    /// Contact angle of a rail normal on `side` [rad]: + when it leans toward the track centre.
+    /// Contact angle of a rail normal on `side` \[rad\]: + when it leans toward the track centre.
     #[inline]
     pub fn contact_angle(side: Side, normal: &Vector3<f64>) -> f64 {
         (-side.sign() * normal.y).atan2(normal.z)
@@ -495,30 +495,30 @@ impl ContactGeometry {
     }
 }
 
-/// Largest lateral shift `|y|` of a wheelset pose [m] (module docs, "Pose limits").
+/// Largest lateral shift `|y|` of a wheelset pose \[m\] (module docs, "Pose limits").
 pub const MAX_LATERAL_SHIFT: f64 = 0.1;
-/// Largest vertical position `|z|` of a wheelset pose from the rest position [m].
+/// Largest vertical position `|z|` of a wheelset pose from the rest position \[m\].
 pub const MAX_VERTICAL: f64 = 0.1;
-/// Roll angles must satisfy `|roll| < MAX_ROLL` [rad].
+/// Roll angles must satisfy `|roll| < MAX_ROLL` \[rad\].
 pub const MAX_ROLL: f64 = 0.5;
-/// Yaw angles must satisfy `|yaw| < MAX_YAW` [rad].
+/// Yaw angles must satisfy `|yaw| < MAX_YAW` \[rad\].
 pub const MAX_YAW: f64 = 0.5;
-/// Largest longitudinal position `|x|` along the track [m].
+/// Largest longitudinal position `|x|` along the track \[m\].
 pub const MAX_TRACK_X: f64 = 1e7;
 
 /// A wheelset pose: position of the centre and Euler angles (pitch does not enter the
 /// geometry: the wheels are surfaces of revolution about the axle).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct WheelsetPose {
-    /// Longitudinal position of the centre along the track [m].
+    /// Longitudinal position of the centre along the track \[m\].
     pub x: f64,
-    /// Lateral shift [m] (+ left).
+    /// Lateral shift \[m\] (+ left).
     pub y: f64,
-    /// Vertical position [m] (+ up, 0 in the centred rest position).
+    /// Vertical position \[m\] (+ up, 0 in the centred rest position).
     pub z: f64,
-    /// Roll angle φ [rad] (+ lifts the left wheel).
+    /// Roll angle φ \[rad\] (+ lifts the left wheel).
     pub roll: f64,
-    /// Yaw angle ψ [rad] (+ turns the front to the left).
+    /// Yaw angle ψ \[rad\] (+ turns the front to the left).
     pub yaw: f64,
 }
 
@@ -613,13 +613,13 @@ impl ContactGeometry {
 }
 
 impl WheelsetFrame {
-    /// Yaw angle ψ of the frame [rad] (from the rotation's first column).
+    /// Yaw angle ψ of the frame \[rad\] (from the rotation's first column).
     #[inline]
     pub fn yaw(&self) -> f64 {
         self.rot[(1, 0)].atan2(self.rot[(0, 0)])
     }
 
-    /// Roll angle φ of the frame [rad] (from the rotation's third row).
+    /// Roll angle φ of the frame \[rad\] (from the rotation's third row).
     #[inline]
     pub fn roll(&self) -> f64 {
         self.rot[(2, 1)].atan2(self.rot[(2, 2)])
@@ -630,7 +630,7 @@ impl WheelsetFrame {
 /// rotation by roll and yaw (for the rigid-contact Jacobian).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WheelsetFrame {
-    /// Absolute position of the wheelset centre, track frame [m].
+    /// Absolute position of the wheelset centre, track frame \[m\].
     pub center: Vector3<f64>,
     /// $\mathbf A^{wi} = \mathbf R_z(\psi)\mathbf R_x(\phi)$.
     pub rot: Matrix3<f64>,
@@ -667,9 +667,9 @@ impl WheelsetFrame {
 /// A wheel surface point with the derivatives the contact searches need (track frame).
 #[derive(Clone, Copy, Debug)]
 pub struct WheelPoint {
-    /// $\mathbf u^w$, the point in the wheelset intermediate frame [m].
+    /// $\mathbf u^w$, the point in the wheelset intermediate frame \[m\].
     pub local: Vector3<f64>,
-    /// $\mathbf r^w$ [m].
+    /// $\mathbf r^w$ \[m\].
     pub position: Vector3<f64>,
     /// $\partial\mathbf r^w/\partial s$ [-].
     pub t_s: Vector3<f64>,
@@ -681,7 +681,7 @@ pub struct WheelPoint {
     pub t_stheta: Vector3<f64>,
     /// $\partial^2\mathbf r^w/\partial\theta^2$ [m/rad^2].
     pub t_thetatheta: Vector3<f64>,
-    /// Wheel radius at this lateral coordinate [m].
+    /// Wheel radius at this lateral coordinate \[m\].
     pub radius: f64,
     /// The profile function $f_w$ and its derivatives there.
     pub profile: SplinePoint,
@@ -690,7 +690,7 @@ pub struct WheelPoint {
 /// A rail surface point with the derivatives the contact searches need (track frame).
 #[derive(Clone, Copy, Debug)]
 pub struct RailPoint {
-    /// $\mathbf r^r$ [m].
+    /// $\mathbf r^r$ \[m\].
     pub position: Vector3<f64>,
     /// $\mathbf t^r_1 = \partial\mathbf r^r/\partial x$ [-].
     pub t_x: Vector3<f64>,

@@ -104,10 +104,10 @@ impl Default for Material {
     }
 }
 
-/// Largest elastic modulus accepted [Pa]: 1e13, ten times diamond's Young's modulus (steel:
+/// Largest elastic modulus accepted \[Pa\]: 1e13, ten times diamond's Young's modulus (steel:
 /// 2.1e11), so that the Hertz scalings stay far from overflow.
 pub const MAX_MODULUS: f64 = 1e13;
-/// Smallest elastic modulus accepted [Pa]: 1e3, below any solid (soft rubber: 1e6), so that
+/// Smallest elastic modulus accepted \[Pa\]: 1e3, below any solid (soft rubber: 1e6), so that
 /// the Hertz scalings stay far from underflow.
 pub const MIN_MODULUS: f64 = 1e3;
 
@@ -346,9 +346,9 @@ pub struct HertzContact {
 pub const MIN_CURVATURE: f64 = 1e-6;
 /// Largest relative curvature A or B accepted by [`HertzShape::new`] [1/m].
 pub const MAX_CURVATURE: f64 = 1e9;
-/// Largest normal force of a Hertz patch [N] (a wheel load is about 1e5 N).
+/// Largest normal force of a Hertz patch \[N\] (a wheel load is about 1e5 N).
 pub const MAX_NORMAL_FORCE: f64 = 1e10;
-/// Largest approach (overlap) of a Hertz patch [m].
+/// Largest approach (overlap) of a Hertz patch \[m\].
 pub const MAX_APPROACH: f64 = 0.1;
 
 fn ensure_curvature(name: &'static str, value: f64) -> Result<(), ParamError> {

@@ -2,7 +2,7 @@
 //!
 //! Wheel/rail contact for railway vehicle dynamics, after the on-line/off-line hybrid contact
 //! algorithm of Sugiyama & Suda (2009): cubic-spline wheel and rail [profiles](profile),
-//! wheelset and track [geometry](geometry) (paper Sec. 2), and the contact mechanics kernels.
+//! wheelset and track [geometry] (paper Sec. 2), and the contact mechanics kernels.
 //!
 //! Units and sign conventions are fixed once, in [`units`]: SI everywhere, forces acting on
 //! the wheel.

@@ -34,9 +34,9 @@ use crate::units::Side;
 pub struct RigidParams {
     /// The on-line search used for the separation minima.
     pub search: SearchParams,
-    /// Largest gap of a second-point candidate that is reported [m] (default: `0.02`).
+    /// Largest gap of a second-point candidate that is reported \[m\] (default: `0.02`).
     pub second_point_window: f64,
-    /// Tolerance on both gaps at the solution [m] (default: `1e-12`).
+    /// Tolerance on both gaps at the solution \[m\] (default: `1e-12`).
     pub tolerance: f64,
     /// Newton iterations before the bracketed fallback (default: `25`).
     pub max_iterations: u32,
@@ -119,12 +119,12 @@ impl RigidSolver {
         self.search.geometry()
     }
 
-    /// Rigid contact at lateral shift `y` [m] and yaw `yaw` [rad], from the rest pose.
+    /// Rigid contact at lateral shift `y` \[m\] and yaw `yaw` \[rad\], from the rest pose.
     pub fn solve(&mut self, y: f64, yaw: f64) -> Result<RigidContact, ContactError> {
         self.solve_from(y, yaw, 0.0, 0.0)
     }
 
-    /// Rigid contact starting the iteration at `z0` [m], `roll0` [rad] (e.g. a neighbour's).
+    /// Rigid contact starting the iteration at `z0` \[m\], `roll0` \[rad\] (e.g. a neighbour's).
     pub fn solve_from(
         &mut self,
         y: f64,
@@ -465,7 +465,7 @@ impl ContactPoint {
 }
 
 /// Height of the wheelset centre in the centred rest position (rigid contact at y = 0,
-/// ψ = 0) [m].
+/// ψ = 0) \[m\].
 pub fn rest_height(geom: &ContactGeometry) -> Result<f64, crate::Error> {
     let g = Arc::new(geom.clone());
     let mut solver = RigidSolver::new(g.clone(), &RigidParams::default())?;

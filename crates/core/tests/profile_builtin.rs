@@ -502,7 +502,7 @@ fn stand_ins_and_lookups() {
 }
 
 /// Max |f''_spline - f''_exact| over interval interiors within [a, b], skipping points closer
-/// than `keep_off` [m] to a section joint (where the exact f'' jumps and a C2 spline cannot).
+/// than `keep_off` \[m\] to a section joint (where the exact f'' jumps and a C2 spline cannot).
 fn max_second_error(
     sp: &CubicSpline,
     exact: &AnalyticCurve,

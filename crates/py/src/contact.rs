@@ -63,37 +63,37 @@ fn vec3<'py>(py: Python<'py>, v: &[f64; 3]) -> Bound<'py, PyArray1<f64>> {
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyContactPoint {
-    /// Wheel lateral profile coordinate s_w [m], + toward the field side.
+    /// Wheel lateral profile coordinate s_w \[m\], + toward the field side.
     #[getter]
     fn s_wheel(&self) -> f64 {
         self.point.s_wheel
     }
 
-    /// Wheel circumferential angle [rad] from the point below the axle, + toward +X.
+    /// Wheel circumferential angle \[rad\] from the point below the axle, + toward +X.
     #[getter]
     fn angle_wheel(&self) -> f64 {
         self.point.angle_wheel
     }
 
-    /// Rail lateral profile coordinate s_r [m], + toward the field side.
+    /// Rail lateral profile coordinate s_r \[m\], + toward the field side.
     #[getter]
     fn s_rail(&self) -> f64 {
         self.point.s_rail
     }
 
-    /// Rail longitudinal coordinate (track X) of the contact point [m].
+    /// Rail longitudinal coordinate (track X) of the contact point \[m\].
     #[getter]
     fn x(&self) -> f64 {
         self.point.x_rail
     }
 
-    /// Same as `x` [m].
+    /// Same as `x` \[m\].
     #[getter]
     fn x_rail(&self) -> f64 {
         self.point.x_rail
     }
 
-    /// Contact point on the rail, track frame (X, Y, Z) [m], shape (3,).
+    /// Contact point on the rail, track frame (X, Y, Z) \[m\], shape (3,).
     #[getter]
     fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vec3(py, &self.point.position)
@@ -105,13 +105,13 @@ impl PyContactPoint {
         vec3(py, &self.point.normal)
     }
 
-    /// Rolling radius [m], e.g. 0.46.
+    /// Rolling radius \[m\], e.g. 0.46.
     #[getter]
     fn rolling_radius(&self) -> f64 {
         self.point.rolling_radius
     }
 
-    /// Contact angle [rad] from the vertical, + leaning toward the track centre.
+    /// Contact angle \[rad\] from the vertical, + leaning toward the track centre.
     #[getter]
     fn contact_angle(&self) -> f64 {
         self.point.contact_angle
@@ -135,7 +135,7 @@ impl PyContactPoint {
         (self.point.curvature_wheel, self.point.curvature_rail)
     }
 
-    /// Penetration [m]: + overlap, - gap (0 for a rigid or table point).
+    /// Penetration \[m\]: + overlap, - gap (0 for a rigid or table point).
     #[getter]
     fn penetration(&self) -> f64 {
         self.point.penetration
@@ -147,25 +147,25 @@ impl PyContactPoint {
         self.point.side.name()
     }
 
-    /// Gap at the second-point candidate [m]; inf when there is none.
+    /// Gap at the second-point candidate \[m\]; inf when there is none.
     #[getter]
     fn second_gap(&self) -> f64 {
         self.second.map_or(f64::INFINITY, |p| -p.penetration)
     }
 
-    /// Wheel lateral coordinate of the second point [m], or None.
+    /// Wheel lateral coordinate of the second point \[m\], or None.
     #[getter]
     fn s_wheel_2(&self) -> Option<f64> {
         self.second.map(|p| p.s_wheel)
     }
 
-    /// Rail lateral coordinate of the second point [m], or None.
+    /// Rail lateral coordinate of the second point \[m\], or None.
     #[getter]
     fn s_rail_2(&self) -> Option<f64> {
         self.second.map(|p| p.s_rail)
     }
 
-    /// Contact angle of the second point [rad], or None.
+    /// Contact angle of the second point \[rad\], or None.
     #[getter]
     fn contact_angle_2(&self) -> Option<f64> {
         self.second.map(|p| p.contact_angle)
@@ -224,25 +224,25 @@ impl PyRigidContact {
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyRigidContact {
-    /// Wheelset lateral shift [m] (+ left); for a clamped lookup, the clamped value.
+    /// Wheelset lateral shift \[m\] (+ left); for a clamped lookup, the clamped value.
     #[getter]
     fn y(&self) -> f64 {
         self.contact.y
     }
 
-    /// Wheelset yaw angle [rad]; for a clamped lookup, the clamped value.
+    /// Wheelset yaw angle \[rad\]; for a clamped lookup, the clamped value.
     #[getter]
     fn yaw(&self) -> f64 {
         self.contact.yaw
     }
 
-    /// Wheelset vertical position [m] (+ up, 0 in the centred rest position).
+    /// Wheelset vertical position \[m\] (+ up, 0 in the centred rest position).
     #[getter]
     fn z(&self) -> f64 {
         self.contact.z
     }
 
-    /// Wheelset roll angle [rad] (+ lifts the left wheel).
+    /// Wheelset roll angle \[rad\] (+ lifts the left wheel).
     #[getter]
     fn roll(&self) -> f64 {
         self.contact.roll

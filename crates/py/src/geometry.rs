@@ -90,19 +90,19 @@ impl PyWheelset {
         PyWheelProfile(self.0.wheels[1].clone())
     }
 
-    /// Nominal rolling radius of the right wheel [m].
+    /// Nominal rolling radius of the right wheel \[m\].
     #[getter]
     fn nominal_radius(&self) -> f64 {
         self.0.nominal_radius[0]
     }
 
-    /// Nominal rolling radius of the left wheel [m].
+    /// Nominal rolling radius of the left wheel \[m\].
     #[getter]
     fn left_radius(&self) -> f64 {
         self.0.nominal_radius[1]
     }
 
-    /// Distance between the flange back faces [m].
+    /// Distance between the flange back faces \[m\].
     #[getter]
     fn flange_back_spacing(&self) -> f64 {
         self.0.flange_back_spacing
@@ -166,7 +166,7 @@ impl PyTrack {
         PyRailProfile(self.0.rails[1].clone())
     }
 
-    /// Track gauge [m].
+    /// Track gauge \[m\].
     #[getter]
     fn gauge(&self) -> f64 {
         self.0.gauge
@@ -178,7 +178,7 @@ impl PyTrack {
         self.0.cant
     }
 
-    /// Depth of the gauge points below the top of rail [m].
+    /// Depth of the gauge points below the top of rail \[m\].
     #[getter]
     fn gauge_depth(&self) -> f64 {
         self.0.gauge_depth
@@ -314,27 +314,27 @@ impl PyContactGeometry {
     }
 
     /// Height of the wheelset centre above the rail profile origins in the centred rest
-    /// position [m] (z = 0 there), e.g. 0.46.
+    /// position \[m\] (z = 0 there), e.g. 0.46.
     #[getter]
     fn rest_height(&self) -> f64 {
         self.geom.rest_height
     }
 
     /// Lateral distance of each rail profile origin (rail axis) from the track centreline
-    /// [m], (right, left).
+    /// \[m\], (right, left).
     #[getter]
     fn rail_offset(&self) -> (f64, f64) {
         pair(self.geom.rail_offset)
     }
 
-    /// Lateral distance of each wheel's taping line from the wheelset centre [m],
+    /// Lateral distance of each wheel's taping line from the wheelset centre \[m\],
     /// (right, left), e.g. 0.75 for S1002 at 1360 mm.
     #[getter]
     fn wheel_offset(&self) -> (f64, f64) {
         pair(self.geom.wheel_offset)
     }
 
-    /// Height of the top of each canted rail above its profile origin [m], (right, left).
+    /// Height of the top of each canted rail above its profile origin \[m\], (right, left).
     #[getter]
     fn rail_top(&self) -> (f64, f64) {
         pair(self.geom.rail_top)
@@ -353,7 +353,7 @@ impl PyContactGeometry {
         model_description(&self.geom)
     }
 
-    /// Rigid (Eq. 8) contact at lateral shift ``y`` [m] and yaw [rad].
+    /// Rigid (Eq. 8) contact at lateral shift ``y`` \[m\] and yaw \[rad\].
     #[pyo3(signature = (y, yaw = 0.0))]
     fn rigid_contact(&self, py: Python<'_>, y: f64, yaw: f64) -> PyResult<PyRigidContact> {
         check_pose(y, 0.0, 0.0, yaw)?;
@@ -469,7 +469,7 @@ impl PyContactGeometry {
     }
 
     /// Wheel cross-section through the axle (circumferential angle 0, the lowest point of
-    /// each wheel circle at zero roll) at a pose, in track coordinates: (Y, Z) [m], each of
+    /// each wheel circle at zero roll) at a pose, in track coordinates: (Y, Z) \[m\], each of
     /// shape (n,), over the whole wheel profile of ``side``. ``n`` in [2, 1e6]; the pose
     /// within |y|, |z| <= 0.1 m, |roll|, |yaw| < 0.5 rad (OutOfRangeError otherwise).
     #[pyo3(signature = (side, y = 0.0, z = 0.0, roll = 0.0, yaw = 0.0, n = Count::Small(600)),
@@ -502,7 +502,7 @@ impl PyContactGeometry {
     }
 
     /// Rail cross-section of ``side`` (canted, placed) in track coordinates at x = 0:
-    /// (Y, Z) [m], each of shape (n,), ``n`` in [2, 1e6].
+    /// (Y, Z) \[m\], each of shape (n,), ``n`` in [2, 1e6].
     #[pyo3(signature = (side, n = Count::Small(600)), text_signature = "($self, side, n=600)")]
     fn rail_section<'py>(&self, py: Python<'py>, side: &str, n: Count) -> PyResult<Xy<'py>> {
         let side = parse_side(py, side)?;
@@ -631,25 +631,25 @@ impl PyOnlineContact {
         (self.points[0].len(), self.points[1].len())
     }
 
-    /// Lateral shift [m].
+    /// Lateral shift \[m\].
     #[getter]
     fn y(&self) -> f64 {
         self.pose[0]
     }
 
-    /// Vertical position [m] relative to the rest position.
+    /// Vertical position \[m\] relative to the rest position.
     #[getter]
     fn z(&self) -> f64 {
         self.pose[1]
     }
 
-    /// Roll angle [rad].
+    /// Roll angle \[rad\].
     #[getter]
     fn roll(&self) -> f64 {
         self.pose[2]
     }
 
-    /// Yaw angle [rad].
+    /// Yaw angle \[rad\].
     #[getter]
     fn yaw(&self) -> f64 {
         self.pose[3]
@@ -689,7 +689,7 @@ pub struct PyEquivalentConicity(pub EquivalentConicity);
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyEquivalentConicity {
-    /// Lateral amplitude [m].
+    /// Lateral amplitude \[m\].
     #[getter]
     fn amplitude(&self) -> f64 {
         self.0.amplitude
@@ -701,25 +701,25 @@ impl PyEquivalentConicity {
         self.0.tan_gamma_e
     }
 
-    /// Wavelength of the kinematic oscillation [m].
+    /// Wavelength of the kinematic oscillation \[m\].
     #[getter]
     fn wavelength(&self) -> f64 {
         self.0.wavelength
     }
 
-    /// Turning points (y1, y2) of the oscillation [m], y2 - y1 = 2 amplitude.
+    /// Turning points (y1, y2) of the oscillation \[m\], y2 - y1 = 2 amplitude.
     #[getter]
     fn turning_points(&self) -> (f64, f64) {
         pair(self.0.turning_points)
     }
 
-    /// Distance between the contact points used for the wavelength [m].
+    /// Distance between the contact points used for the wavelength \[m\].
     #[getter]
     fn contact_distance(&self) -> f64 {
         self.0.contact_distance
     }
 
-    /// Nominal rolling radius used for the wavelength [m].
+    /// Nominal rolling radius used for the wavelength \[m\].
     #[getter]
     fn nominal_radius(&self) -> f64 {
         self.0.nominal_radius
@@ -770,67 +770,67 @@ fn jump_dict<'py>(py: Python<'py>, j: &ContactJump) -> PyResult<Bound<'py, PyDic
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyGeometryCurves {
-    /// Lateral shifts [m], (n,).
+    /// Lateral shifts \[m\], (n,).
     #[getter]
     fn y<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.curves.y)
     }
 
-    /// Yaw angle of the curves [rad].
+    /// Yaw angle of the curves \[rad\].
     #[getter]
     fn yaw(&self) -> f64 {
         self.curves.yaw
     }
 
-    /// Wheelset vertical position [m], (n,).
+    /// Wheelset vertical position \[m\], (n,).
     #[getter]
     fn z<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.curves.z)
     }
 
-    /// Wheelset roll angle [rad], (n,).
+    /// Wheelset roll angle \[rad\], (n,).
     #[getter]
     fn roll<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.curves.roll)
     }
 
-    /// Rolling radius difference r_left - r_right [m], (n,).
+    /// Rolling radius difference r_left - r_right \[m\], (n,).
     #[getter]
     fn delta_r<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, &self.curves.delta_r)
     }
 
-    /// Rolling radius [m], (n, 2).
+    /// Rolling radius \[m\], (n, 2).
     #[getter]
     fn rolling_radius<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.rolling_radius)
     }
 
-    /// Contact angle [rad], (n, 2).
+    /// Contact angle \[rad\], (n, 2).
     #[getter]
     fn contact_angle<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.contact_angle)
     }
 
-    /// Contact position on the wheel, lateral profile coordinate [m], (n, 2).
+    /// Contact position on the wheel, lateral profile coordinate \[m\], (n, 2).
     #[getter]
     fn s_wheel<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.s_wheel)
     }
 
-    /// Contact position on the rail, lateral profile coordinate [m], (n, 2).
+    /// Contact position on the rail, lateral profile coordinate \[m\], (n, 2).
     #[getter]
     fn s_rail<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.s_rail)
     }
 
-    /// Track lateral coordinate Y of the contact point [m], (n, 2).
+    /// Track lateral coordinate Y of the contact point \[m\], (n, 2).
     #[getter]
     fn contact_y<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.contact_y)
     }
 
-    /// Track vertical coordinate Z of the contact point [m], (n, 2).
+    /// Track vertical coordinate Z of the contact point \[m\], (n, 2).
     #[getter]
     fn contact_z<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.contact_z)
@@ -847,33 +847,33 @@ impl PyGeometryCurves {
             .into_pyarray(py)
     }
 
-    /// Gap at the second-point candidate [m] (inf where none), (n, 2).
+    /// Gap at the second-point candidate \[m\] (inf where none), (n, 2).
     #[getter]
     fn second_gap<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.second_gap)
     }
 
-    /// Wheel lateral coordinate of the second point [m] (NaN where none), (n, 2).
+    /// Wheel lateral coordinate of the second point \[m\] (NaN where none), (n, 2).
     #[getter]
     fn s_wheel_2<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.s_wheel_2)
     }
 
-    /// Rail lateral coordinate of the second point [m] (NaN where none), (n, 2).
+    /// Rail lateral coordinate of the second point \[m\] (NaN where none), (n, 2).
     #[getter]
     fn s_rail_2<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.s_rail_2)
     }
 
-    /// Contact angle of the second point [rad] (NaN where none), (n, 2).
+    /// Contact angle of the second point \[rad\] (NaN where none), (n, 2).
     #[getter]
     fn contact_angle_2<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         cols(py, &self.curves.contact_angle_2)
     }
 
     /// Contact-point jumps on wheel ``side``, located by bisection with the rigid solver: a
-    /// list of dicts with ``index`` (interval y[index]..y[index+1]), ``y`` [m],
-    /// ``s_wheel_before``/``s_wheel_after`` [m], ``contact_angle_before``/``_after`` [rad].
+    /// list of dicts with ``index`` (interval y[index]..y[index+1]), ``y`` \[m\],
+    /// ``s_wheel_before``/``s_wheel_after`` \[m\], ``contact_angle_before``/``_after`` \[rad\].
     #[pyo3(signature = (side = "left"))]
     fn jumps<'py>(&self, py: Python<'py>, side: &str) -> PyResult<Bound<'py, PyList>> {
         let k = parse_side(py, side)?.index();
@@ -885,7 +885,7 @@ impl PyGeometryCurves {
     }
 
     /// Equivalent conicity from these curves' Δr (EN 15302, Annex B method) for
-    /// ``amplitude`` [m]; the curves must span the oscillation and be finely sampled (0.05 to
+    /// ``amplitude`` \[m\]; the curves must span the oscillation and be finely sampled (0.05 to
     /// 0.1 mm). e is the contact-point distance at the shift nearest 0, r0 the mean nominal
     /// radius (they only scale the wavelength).
     fn equivalent_conicity(&self, amplitude: f64) -> PyResult<PyEquivalentConicity> {
@@ -948,7 +948,7 @@ impl PyGeometryCurves {
 // ---------------------------------------------------------------------------------------------
 
 /// Rigid (non-conformal, Eq. 8) contact of ``wheelset`` on ``track`` at lateral shift ``y``
-/// [m] (+ left) and ``yaw`` [rad]: z, roll and a ContactPoint per wheel with its second-point
+/// \[m\] (+ left) and ``yaw`` \[rad\]: z, roll and a ContactPoint per wheel with its second-point
 /// candidate.
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
@@ -982,8 +982,8 @@ fn geometry_object(
 
 /// On-line contact search (nodal detection of every separation minimum, each refined by the
 /// Newton search of Eq. 5) at the pose (y, z, roll, yaw) [m, m, rad, rad]; z relative to the
-/// rest position. Reports every point with penetration >= -``max_gap`` [m] per wheel, tread
-/// first. ``node_spacing`` [m] is the wheel node spacing of the nodal detection. A Newton
+/// rest position. Reports every point with penetration >= -``max_gap`` \[m\] per wheel, tread
+/// first. ``node_spacing`` \[m\] is the wheel node spacing of the nodal detection. A Newton
 /// failure on an overlapping candidate raises ConvergenceError. Poses outside |y|, |z| <=
 /// 0.1 m, |roll|, |yaw| < 0.5 rad (or NaN/inf) raise OutOfRangeError.
 #[wheelrail_py_macros::guarded]
@@ -1004,8 +1004,8 @@ fn online_contact(
 }
 
 /// Nodal separation function across wheel ``side`` ("right" or "left") at the pose: returns
-/// (s_nodes, gap), the wheel lateral profile coordinate of each node [m] and the yaw-corrected
-/// vertical gap between that wheel circle and the rail [m] (+ gap, - overlap), both (n,);
+/// (s_nodes, gap), the wheel lateral profile coordinate of each node \[m\] and the yaw-corrected
+/// vertical gap between that wheel circle and the rail \[m\] (+ gap, - overlap), both (n,);
 /// +inf where no rail lies under the node.
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
@@ -1024,8 +1024,8 @@ fn separation<'py>(
     geometry_object(py, wheelset, track)?.separation(py, side, y, z, roll, yaw, node_spacing)
 }
 
-/// Rigid-contact curves over the lateral shifts ``y`` [m] (strictly increasing, |y| < 0.1)
-/// (at most 10000 of them) at ``yaw`` [rad]: a GeometryCurves object of numpy arrays (Δr, roll, z, rolling radii,
+/// Rigid-contact curves over the lateral shifts ``y`` \[m\] (strictly increasing, |y| < 0.1)
+/// (at most 10000 of them) at ``yaw`` \[rad\]: a GeometryCurves object of numpy arrays (Δr, roll, z, rolling radii,
 /// contact angles, contact positions on wheel and rail, second points) and the located
 /// contact jumps.
 #[wheelrail_py_macros::guarded]
@@ -1042,8 +1042,8 @@ fn geometry_curves(
 }
 
 /// Equivalent conicity tan(gamma_e) by EN 15302 (Annex B: wavelength of the nonlinear
-/// kinematic oscillation of amplitude ``amplitude`` [m], matched by Klingel's formula) from
-/// Δr sampled by rigid solves every ``y_step`` [m] at ``yaw``. A float amplitude (default
+/// kinematic oscillation of amplitude ``amplitude`` \[m\], matched by Klingel's formula) from
+/// Δr sampled by rigid solves every ``y_step`` \[m\] at ``yaw``. A float amplitude (default
 /// 0.003) gives a float, an array gives an array; ``details=True`` gives EquivalentConicity
 /// objects (wavelength, turning points) instead. Amplitudes must lie in (0, 0.02] m, and the
 /// Δr grid (2 (max amplitude + 0.5 mm) / ``y_step`` points) within 10000 rigid solves.

@@ -4,6 +4,11 @@
 //! `wheelrail.WheelRailError` tree in [`errors`]. The physics lives in `wheelrail-core` and
 //! `wheelrail-sim`.
 
+// The binding's docs are for its maintainers: its modules and helpers are private by design and
+// their docs link to each other (`cargo doc --document-private-items -p wheelrail-py` renders
+// them all).
+#![allow(rustdoc::private_intra_doc_links)]
+
 use pyo3::prelude::*;
 
 pub mod contact;

@@ -22,22 +22,22 @@ pub struct PyHertzContact {
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyHertzContact {
-    /// Semi-axis a in the rolling direction [m].
+    /// Semi-axis a in the rolling direction \[m\].
     #[getter]
     fn a(&self) -> f64 {
         self.contact.a
     }
-    /// Semi-axis b in the lateral direction [m].
+    /// Semi-axis b in the lateral direction \[m\].
     #[getter]
     fn b(&self) -> f64 {
         self.contact.b
     }
-    /// Approach (indentation) delta [m].
+    /// Approach (indentation) delta \[m\].
     #[getter]
     fn approach(&self) -> f64 {
         self.contact.approach
     }
-    /// Normal force N [N].
+    /// Normal force N \[N\].
     #[getter]
     fn normal_force(&self) -> f64 {
         self.contact.normal_force
@@ -57,7 +57,7 @@ impl PyHertzContact {
     fn tangent_stiffness(&self) -> f64 {
         self.contact.tangent_stiffness
     }
-    /// Peak pressure p_max [Pa].
+    /// Peak pressure p_max \[Pa\].
     #[getter]
     fn p_max(&self) -> f64 {
         self.contact.p_max
@@ -109,7 +109,7 @@ fn hertz(A: f64, B: f64, normal_force: f64, young: f64, poisson: f64) -> PyResul
     Ok(PyHertzContact { contact, shape })
 }
 
-/// Hertz contact at a given approach delta [m] (<= 0: apart, zero patch).
+/// Hertz contact at a given approach delta \[m\] (<= 0: apart, zero patch).
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (A, B, approach, young = 209.92e9, poisson = 0.28))]
@@ -162,12 +162,12 @@ pub struct PyCreepForces(pub wc::CreepForces);
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyCreepForces {
-    /// Longitudinal force Fx [N].
+    /// Longitudinal force Fx \[N\].
     #[getter]
     fn fx(&self) -> f64 {
         self.0.fx
     }
-    /// Lateral force Fy [N].
+    /// Lateral force Fy \[N\].
     #[getter]
     fn fy(&self) -> f64 {
         self.0.fy
@@ -177,7 +177,7 @@ impl PyCreepForces {
     fn mz(&self) -> f64 {
         self.0.mz
     }
-    /// |(Fx, Fy)| [N].
+    /// |(Fx, Fy)| \[N\].
     #[getter]
     fn tangential(&self) -> f64 {
         self.0.tangential()
@@ -406,7 +406,7 @@ pub fn fastsim_batch_into(
 }
 
 /// FASTSIM over arrays of creepages (each a float or a 1-D float64 array of one common
-/// length n); returns (or fills `out`, shape (n, 3)) columns Fx [N], Fy [N], Mz [N m].
+/// length n); returns (or fills `out`, shape (n, 3)) columns Fx \[N\], Fy \[N\], Mz [N m].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -519,28 +519,28 @@ const BATCH_CHUNK: usize = 4096;
 /// FASTSIM traction and slip maps (arrays of shape (ny, nx), row j = strip j).
 #[pyclass(name = "FastsimMaps", module = "wheelrail", frozen)]
 pub struct PyFastsimMaps {
-    /// Element centre x [m], (ny, nx).
+    /// Element centre x \[m\], (ny, nx).
     #[pyo3(get)]
     x: Py<PyArray2<f64>>,
-    /// Strip centre y [m], (ny,).
+    /// Strip centre y \[m\], (ny,).
     #[pyo3(get)]
     y: Py<PyArray1<f64>>,
-    /// Longitudinal traction on the wheel [Pa], (ny, nx).
+    /// Longitudinal traction on the wheel \[Pa\], (ny, nx).
     #[pyo3(get)]
     px: Py<PyArray2<f64>>,
-    /// Lateral traction on the wheel [Pa], (ny, nx).
+    /// Lateral traction on the wheel \[Pa\], (ny, nx).
     #[pyo3(get)]
     py: Py<PyArray2<f64>>,
-    /// Traction bound mu p [Pa], (ny, nx).
+    /// Traction bound mu p \[Pa\], (ny, nx).
     #[pyo3(get)]
     bound: Py<PyArray2<f64>>,
     /// True where the element slips, (ny, nx).
     #[pyo3(get)]
     slip: Py<PyArray2<bool>>,
-    /// Fx [N].
+    /// Fx \[N\].
     #[pyo3(get)]
     fx: f64,
-    /// Fy [N].
+    /// Fy \[N\].
     #[pyo3(get)]
     fy: f64,
     /// Mz [N m].

@@ -148,7 +148,7 @@ fn curve_repr(kind: &str, c: &ProfileCurve, extra: &str) -> String {
 
 // ---------------------------------------------------------------------------------------------
 
-/// A wheel profile: radius increment f_w(s) [m] over the lateral coordinate s [m] (positive
+/// A wheel profile: radius increment f_w(s) \[m\] over the lateral coordinate s \[m\] (positive
 /// toward the field side, 0 on the taping line, flange at negative s). Rolling radius
 /// r(s) = r_nominal + f_w(s).
 #[pyclass(name = "WheelProfile", module = "wheelrail", frozen)]
@@ -171,7 +171,7 @@ impl PyWheelProfile {
 
     /// Reads a wheel profile file: SIMPACK .prw (carries its unit) or two-column CSV/text
     /// (s, f_w) in `units` ("mm" by default, or "m"). `format` ("csv" or "simpack")
-    /// overrides the extension. `flange_back` [m] defaults to the first point.
+    /// overrides the extension. `flange_back` \[m\] defaults to the first point.
     #[staticmethod]
     #[pyo3(signature = (path, units=None, format=None, *, flange_back=None, smoothing=None, target_rms=None, name=None))]
     fn from_file(
@@ -196,9 +196,9 @@ impl PyWheelProfile {
         wheel_from(name.unwrap_or(p.name), spline, flange_back)
     }
 
-    /// Wheel profile through points s [m], f_w [m] (s strictly increasing, at least 4
+    /// Wheel profile through points s \[m\], f_w \[m\] (s strictly increasing, at least 4
     /// points): an interpolating spline, or a smoothing spline with `smoothing` = lambda
-    /// [m^3] or `target_rms` [m] (optional `weights`).
+    /// [m^3] or `target_rms` \[m\] (optional `weights`).
     #[staticmethod]
     #[pyo3(signature = (s, f, name=None, *, flange_back=None, smoothing=None, target_rms=None, weights=None))]
     fn from_points(
@@ -229,7 +229,7 @@ impl PyWheelProfile {
         p.borrow().build(None)
     }
 
-    /// The same knots smoothed: `smoothing` = lambda [m^3] or `target_rms` [m].
+    /// The same knots smoothed: `smoothing` = lambda [m^3] or `target_rms` \[m\].
     #[pyo3(signature = (smoothing=None, target_rms=None, weights=None))]
     fn smoothed(
         &self,
@@ -243,7 +243,7 @@ impl PyWheelProfile {
         wheel_from(c.name.clone(), spline, Some(self.0.flange_back))
     }
 
-    /// A copy with the flange back face at `flange_back` [m] (<= 0).
+    /// A copy with the flange back face at `flange_back` \[m\] (<= 0).
     fn with_flange_back(&self, flange_back: f64) -> PyResult<Self> {
         Ok(Self(
             self.0
@@ -253,31 +253,31 @@ impl PyWheelProfile {
         ))
     }
 
-    /// Lateral coordinate of the flange back face [m], e.g. -0.070.
+    /// Lateral coordinate of the flange back face \[m\], e.g. -0.070.
     #[getter]
     fn flange_back(&self) -> f64 {
         self.0.flange_back
     }
 
-    /// Flange height above the taping line [m], e.g. 0.028 (S1002).
+    /// Flange height above the taping line \[m\], e.g. 0.028 (S1002).
     #[getter]
     fn flange_height(&self) -> PyResult<f64> {
         Ok(self.dims()?.flange_height)
     }
 
-    /// Flange thickness Sd, 10 mm above the taping line, from the flange back [m], e.g. 0.0325.
+    /// Flange thickness Sd, 10 mm above the taping line, from the flange back \[m\], e.g. 0.0325.
     #[getter]
     fn flange_thickness(&self) -> PyResult<f64> {
         Ok(self.dims()?.flange_thickness)
     }
 
-    /// qR [m], e.g. 0.0108 (S1002).
+    /// qR \[m\], e.g. 0.0108 (S1002).
     #[getter]
     fn qr(&self) -> PyResult<f64> {
         Ok(self.dims()?.qr)
     }
 
-    /// Flange angle, the largest flank inclination [rad], e.g. 1.2217 (70 deg).
+    /// Flange angle, the largest flank inclination \[rad\], e.g. 1.2217 (70 deg).
     #[getter]
     fn flange_angle(&self) -> PyResult<f64> {
         Ok(self.dims()?.flange_angle)
@@ -320,7 +320,7 @@ impl PyWheelProfile {
     }
 }
 
-/// Largest |value| of a parametric profile parameter: lengths [m], angles [rad] and slopes [-]
+/// Largest |value| of a parametric profile parameter: lengths \[m\], angles \[rad\] and slopes [-]
 /// are all far below it (a real profile spans about 0.15 m; the flange angle is < pi/2). It
 /// bounds the number of points the constructions sample (their spacing is fixed), so that a
 /// hostile value gives OutOfRangeError instead of an impossible allocation.
@@ -363,8 +363,8 @@ fn wheel_from(
 
 // ---------------------------------------------------------------------------------------------
 
-/// A rail profile: head height z_r(s) [m] (<= 0 below the top of rail, before cant) over the
-/// lateral coordinate s [m] (positive toward the field side, 0 on the rail axis).
+/// A rail profile: head height z_r(s) \[m\] (<= 0 below the top of rail, before cant) over the
+/// lateral coordinate s \[m\] (positive toward the field side, 0 on the rail axis).
 #[pyclass(name = "RailProfile", module = "wheelrail", frozen)]
 pub struct PyRailProfile(pub RailProfile);
 
@@ -408,7 +408,7 @@ impl PyRailProfile {
         Ok(rail_from(name.unwrap_or(p.name), spline))
     }
 
-    /// Rail profile through points s [m], z_r [m]; smoothing as in `WheelProfile.from_points`.
+    /// Rail profile through points s \[m\], z_r \[m\]; smoothing as in `WheelProfile.from_points`.
     #[staticmethod]
     #[pyo3(signature = (s, z, name=None, *, smoothing=None, target_rms=None, weights=None))]
     fn from_points(
@@ -438,7 +438,7 @@ impl PyRailProfile {
         p.borrow().build(None)
     }
 
-    /// The same knots smoothed: `smoothing` = lambda [m^3] or `target_rms` [m].
+    /// The same knots smoothed: `smoothing` = lambda [m^3] or `target_rms` \[m\].
     #[pyo3(signature = (smoothing=None, target_rms=None, weights=None))]
     fn smoothed(
         &self,
@@ -452,25 +452,25 @@ impl PyRailProfile {
         Ok(rail_from(c.name.clone(), spline))
     }
 
-    /// Crown radius at the top of rail [m], e.g. 0.300 (UIC60).
+    /// Crown radius at the top of rail \[m\], e.g. 0.300 (UIC60).
     #[getter]
     fn crown_radius(&self) -> PyResult<f64> {
         Ok(self.dims()?.crown_radius)
     }
 
-    /// Head width 14 mm below the top [m], e.g. 0.07196 (UIC60).
+    /// Head width 14 mm below the top \[m\], e.g. 0.07196 (UIC60).
     #[getter]
     fn head_width(&self) -> PyResult<f64> {
         Ok(self.dims()?.head_width)
     }
 
-    /// Lateral coordinate of the gauge point, 14 mm below the top on the gauge side [m].
+    /// Lateral coordinate of the gauge point, 14 mm below the top on the gauge side \[m\].
     #[getter]
     fn gauge_point(&self) -> PyResult<f64> {
         Ok(self.dims()?.gauge_point_s)
     }
 
-    /// (s, z_r) of the top of rail [m].
+    /// (s, z_r) of the top of rail \[m\].
     #[getter]
     fn top(&self) -> PyResult<(f64, f64)> {
         let d = self.dims()?;
@@ -516,7 +516,7 @@ fn rail_from(name: String, spline: CubicSpline) -> PyRailProfile {
 
 // ---------------------------------------------------------------------------------------------
 
-/// The knots of `curve` smoothed (`smoothing` = lambda [m^3] or `target_rms` [m]): the shared
+/// The knots of `curve` smoothed (`smoothing` = lambda [m^3] or `target_rms` \[m\]): the shared
 /// body of `WheelProfile.smoothed` and `RailProfile.smoothed`.
 fn smoothed_spline(
     py: Python<'_>,
@@ -573,7 +573,7 @@ macro_rules! curve_methods {
                 eval_map(py, &self.0.curve, s, |p| p.curvature())
             }
 
-            /// Knots s [m] (a copy).
+            /// Knots s \[m\] (a copy).
             #[getter]
             fn s<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
                 f64_array(py, self.0.curve.s())
@@ -585,7 +585,7 @@ macro_rules! curve_methods {
                 f64_array(py, self.0.curve.f())
             }
 
-            /// (s_min, s_max) [m].
+            /// (s_min, s_max) \[m\].
             #[getter]
             fn range(&self) -> (f64, f64) {
                 self.0.curve.range()
@@ -604,27 +604,27 @@ curve_methods!(PyWheelProfile, "f_w", "S1002");
 curve_methods!(PyRailProfile, "z_r", "UIC60");
 
 /// Parameters of a tangent-continuous wheel profile (conical tread, root arc, straight flank,
-/// tip arc, back arc); lengths [m], angle [rad]. `build()` makes the WheelProfile.
+/// tip arc, back arc); lengths \[m\], angle \[rad\]. `build()` makes the WheelProfile.
 #[pyclass(name = "ParametricWheel", module = "wheelrail", get_all, set_all)]
 #[derive(Clone)]
 pub struct PyParametricWheel {
     /// Tread conicity [-], e.g. 1/40.
     tread_slope: f64,
-    /// Flange height [m].
+    /// Flange height \[m\].
     flange_height: f64,
-    /// Flange angle [rad].
+    /// Flange angle \[rad\].
     flange_angle: f64,
-    /// Flange root radius [m].
+    /// Flange root radius \[m\].
     root_radius: f64,
-    /// Flange tip radius [m].
+    /// Flange tip radius \[m\].
     tip_radius: f64,
-    /// Flange thickness Sd [m].
+    /// Flange thickness Sd \[m\].
     flange_thickness: f64,
-    /// Flange back position [m] (< 0).
+    /// Flange back position \[m\] (< 0).
     flange_back: f64,
-    /// Field-side end of the tread [m].
+    /// Field-side end of the tread \[m\].
     field_width: f64,
-    /// Inset of the spline start from the flange back [m].
+    /// Inset of the spline start from the flange back \[m\].
     back_inset: f64,
 }
 
@@ -729,7 +729,7 @@ impl PyParametricWheel {
         Ok(PyWheelProfile(w))
     }
 
-    /// Radius of the flange back arc the construction derives [m].
+    /// Radius of the flange back arc the construction derives \[m\].
     #[getter]
     fn back_radius(&self) -> PyResult<f64> {
         Ok(ParametricWheel::from(self)
@@ -757,25 +757,25 @@ impl PyParametricWheel {
 }
 
 /// Parameters of a rail head from three tangent arcs and a straight flank, symmetric; lengths
-/// [m]. Give exactly one of `shoulder_width` and `flank_slope`. Defaults: UIC60.
+/// \[m\]. Give exactly one of `shoulder_width` and `flank_slope`. Defaults: UIC60.
 #[pyclass(name = "ParametricRail", module = "wheelrail", get_all, set_all)]
 #[derive(Clone)]
 pub struct PyParametricRail {
-    /// Crown radius [m].
+    /// Crown radius \[m\].
     crown_radius: f64,
-    /// Crown arc width [m].
+    /// Crown arc width \[m\].
     crown_width: f64,
-    /// Shoulder radius [m].
+    /// Shoulder radius \[m\].
     shoulder_radius: f64,
-    /// Shoulder/corner transition width [m] or None.
+    /// Shoulder/corner transition width \[m\] or None.
     shoulder_width: Option<f64>,
-    /// Gauge corner radius [m].
+    /// Gauge corner radius \[m\].
     corner_radius: f64,
-    /// Head width at the corner/flank transition [m].
+    /// Head width at the corner/flank transition \[m\].
     head_width: f64,
     /// Flank inclination (lateral per depth) [-] or None.
     flank_slope: Option<f64>,
-    /// Depth where the profile ends [m].
+    /// Depth where the profile ends \[m\].
     flank_depth: f64,
 }
 
@@ -888,7 +888,7 @@ impl PyParametricRail {
             .map_err(PyWrError::from)?)
     }
 
-    /// Shoulder/corner transition width the construction gives [m].
+    /// Shoulder/corner transition width the construction gives \[m\].
     #[getter]
     fn derived_shoulder_width(&self) -> PyResult<f64> {
         Ok(ParametricRail::from(self)

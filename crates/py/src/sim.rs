@@ -177,7 +177,7 @@ impl PySimConfig {
         self.0.description.clone()
     }
 
-    /// Fixed RK4 step [s] (None when the adaptive integrator is selected); set it to use RK4.
+    /// Fixed RK4 step \[s\] (None when the adaptive integrator is selected); set it to use RK4.
     #[getter]
     fn dt(&self) -> Option<f64> {
         match self.0.integrator {
@@ -252,7 +252,7 @@ impl PySimConfig {
 
     /// Cross-sections of one wheel and its rail in track coordinates at a wheelset pose, for
     /// plots: a dict with ``wheel_y``, ``wheel_z`` (the wheel profile at its lowest line,
-    /// θ = 0) and ``rail_y``, ``rail_z`` (the canted rail head with its offsets) [m].
+    /// θ = 0) and ``rail_y``, ``rail_z`` (the canted rail head with its offsets) \[m\].
     #[pyo3(signature = (side, y, z, roll, yaw=0.0, x=0.0))]
     fn section<'py>(
         &self,
@@ -426,7 +426,7 @@ impl PyResults {
     }
 
     /// Run statistics: steps, rejected_steps, contact_evaluations, online_wheel_evaluations,
-    /// online_share, fallbacks, curvature_limited, wall_time [s].
+    /// online_share, fallbacks, curvature_limited, wall_time \[s\].
     #[getter]
     fn stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let s = &self.0.stats;
@@ -464,7 +464,7 @@ impl PyResults {
     }
 }
 
-/// Runs a configuration from t = 0 to ``t_end`` [s] in ``mode`` ("online", "offline" or
+/// Runs a configuration from t = 0 to ``t_end`` \[s\] in ``mode`` ("online", "offline" or
 /// "hybrid"). The offline and hybrid modes use ``table`` when given (it must have been made
 /// for the same wheelset and track) and generate one otherwise. Releases the GIL.
 #[wheelrail_py_macros::guarded]

@@ -191,11 +191,11 @@ impl PyContactTable {
     }
 
     /// Builds the rigid contact table of ``wheelset`` on ``track`` over the lateral shifts
-    /// ``y`` [m] (default ``np.linspace(-0.012, 0.012, 241)``) and yaw angles ``yaw`` [rad]
+    /// ``y`` \[m\] (default ``np.linspace(-0.012, 0.012, 241)``) and yaw angles ``yaw`` \[rad\]
     /// (default ``np.linspace(-0.02, 0.02, 21)``), both strictly increasing: the rigid
     /// (Eq. 8) solver at every node, in parallel (one solver per rayon work chunk), with the
     /// GIL released and a progress bar on stderr (``progress``; shown on a terminal only).
-    /// Jump cells are marked with ``jump_threshold`` [m] on the wheel contact position. The
+    /// Jump cells are marked with ``jump_threshold`` \[m\] on the wheel contact position. The
     /// table's ``model_json`` is that of ``ContactGeometry(wheelset, track).model_json``.
     #[staticmethod]
     #[pyo3(signature = (wheelset, track, y = None, yaw = None, progress = true, jump_threshold = 1e-3))]
@@ -230,7 +230,7 @@ impl PyContactTable {
         Ok(Self(Arc::new(t)))
     }
 
-    /// Interpolated rigid contact at lateral shift ``y`` [m] and yaw ``yaw`` [rad]. Outside
+    /// Interpolated rigid contact at lateral shift ``y`` \[m\] and yaw ``yaw`` \[rad\]. Outside
     /// the table: ``out_of_table="clamp"`` (default) evaluates at the edge and sets
     /// ``clamped``; ``"error"`` raises OutOfRangeError.
     #[pyo3(signature = (y, yaw = 0.0, out_of_table = "clamp"))]
@@ -287,13 +287,13 @@ impl PyContactTable {
         batch.into_dict(py, &shape)
     }
 
-    /// Lateral shift axis [m], shape (n_y,).
+    /// Lateral shift axis \[m\], shape (n_y,).
     #[getter]
     fn y<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, self.0.y())
     }
 
-    /// Yaw axis [rad], shape (n_yaw,).
+    /// Yaw axis \[rad\], shape (n_yaw,).
     #[getter]
     fn yaw<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, self.0.yaw())
@@ -367,7 +367,7 @@ impl PyContactTable {
         Ok(PyRigidContact::from_rigid(self.0.node_contact(i, j)))
     }
 
-    /// Metadata: ``model_json``, ``description``, ``created_by`` (str) and ``jump_threshold`` [m].
+    /// Metadata: ``model_json``, ``description``, ``created_by`` (str) and ``jump_threshold`` \[m\].
     #[getter]
     fn meta<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let m = self.0.meta();
@@ -391,7 +391,7 @@ impl PyContactTable {
         &self.0.meta().description
     }
 
-    /// Threshold on the primary s_wheel change across a cell edge used to mark jumps [m].
+    /// Threshold on the primary s_wheel change across a cell edge used to mark jumps \[m\].
     #[getter]
     fn jump_threshold(&self) -> f64 {
         self.0.jump_threshold()

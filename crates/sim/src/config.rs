@@ -187,14 +187,14 @@ impl FromStr for TableExit {
 /// When the hybrid mode leaves the table for the on-line Newton search.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct HybridParams {
-    /// Contact angle of the table's point above which the search goes on-line [rad]
+    /// Contact angle of the table's point above which the search goes on-line \[rad\]
     /// (default: 5 deg, the paper's threshold).
     pub angle_threshold: f64,
     /// Gap of the table's second-point candidate below which both points are searched on-line
-    /// [m] (default: `0.5e-3`).
+    /// \[m\] (default: `0.5e-3`).
     pub second_gap_threshold: f64,
     /// Largest vertical offset of a wheel's contact from the table's rigid pose before the
-    /// search goes on-line [m] (default: `0.3e-3`, several static indentations): beyond it the
+    /// search goes on-line \[m\] (default: `0.3e-3`, several static indentations): beyond it the
     /// wheel is in the air or the pose is not one the table's points belong to. Not in the
     /// paper, whose rule is the angle and second-point test.
     /// Applied per wheel: a wheel whose own contact is off the rigid pose goes on-line.
@@ -316,27 +316,27 @@ impl ContactParams {
 /// The axes of the contact table a run generates for its offline and hybrid modes.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TableSpec {
-    /// Lowest lateral shift [m], e.g. -0.012.
+    /// Lowest lateral shift \[m\], e.g. -0.012.
     pub y_min: f64,
-    /// Highest lateral shift [m], e.g. 0.012.
+    /// Highest lateral shift \[m\], e.g. 0.012.
     pub y_max: f64,
     /// Number of lateral shifts, e.g. 241 (0.1 mm steps over +-12 mm).
     pub ny: usize,
-    /// Largest |yaw| [rad], e.g. 0.04.
+    /// Largest |yaw| \[rad\], e.g. 0.04.
     pub yaw_max: f64,
     /// Number of yaw angles (odd, so that 0 is a node), e.g. 21.
     pub nyaw: usize,
 }
 
 impl TableSpec {
-    /// The lateral axis [m].
+    /// The lateral axis \[m\].
     pub fn y_axis(&self) -> Vec<f64> {
         (0..self.ny)
             .map(|i| self.y_min + (self.y_max - self.y_min) * i as f64 / (self.ny - 1) as f64)
             .collect()
     }
 
-    /// The yaw axis [rad].
+    /// The yaw axis \[rad\].
     pub fn yaw_axis(&self) -> Vec<f64> {
         if self.nyaw == 1 {
             return vec![0.0];
@@ -387,9 +387,9 @@ impl TableSpec {
 /// the rails at the given lateral shift and yaw.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct InitialState {
-    /// Lateral shift y0 [m].
+    /// Lateral shift y0 \[m\].
     pub y: f64,
-    /// Yaw angle ψ0 [rad].
+    /// Yaw angle ψ0 \[rad\].
     pub yaw: f64,
     /// Lateral velocity [m/s].
     pub vy: f64,
@@ -416,7 +416,7 @@ pub struct SimConfig {
     pub body: WheelsetBody,
     /// Primary suspension.
     pub suspension: Suspension,
-    /// Vertical load applied downward at the wheelset centre [N], e.g. 50e3.
+    /// Vertical load applied downward at the wheelset centre \[N\], e.g. 50e3.
     pub vertical_load: f64,
     /// Gravitational acceleration [m/s^2], e.g. 9.81.
     pub gravity: f64,
@@ -430,7 +430,7 @@ pub struct SimConfig {
     pub integrator: Integrator,
     /// Initial state.
     pub initial: InitialState,
-    /// Interval between recorded samples [s], e.g. 2e-4.
+    /// Interval between recorded samples \[s\], e.g. 2e-4.
     pub output_dt: f64,
     /// Record the true geometric overlap of each wheel at every sample
     /// ([`crate::Results::true_penetration`]) by a full on-line search (default: `true`). It
@@ -582,7 +582,7 @@ impl SimConfig {
         Ok(())
     }
 
-    /// Checks a run to `t_end` [s] against the limits before anything is allocated and
+    /// Checks a run to `t_end` \[s\] against the limits before anything is allocated and
     /// returns the number of samples it records: one at the start, one at each
     /// `k * output_dt` below `t_end`, and one at `t_end`.
     pub fn check_run(&self, t_end: f64) -> Result<u64, SimError> {

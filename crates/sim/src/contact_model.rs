@@ -79,7 +79,7 @@ pub struct PatchForces {
     pub point: ContactPoint,
     /// Penetration rate dδ/dt [m/s] (+ closing).
     pub penetration_rate: f64,
-    /// Normal force N on the wheel [N].
+    /// Normal force N on the wheel \[N\].
     pub normal_force: f64,
     /// The Hertz patch at N (a along the rolling direction, b lateral).
     pub hertz: HertzContact,
@@ -87,7 +87,7 @@ pub struct PatchForces {
     pub creepages: Creepages,
     /// Creep forces on the wheel, contact frame.
     pub creep: CreepForces,
-    /// Total contact force on the wheel, track frame [N].
+    /// Total contact force on the wheel, track frame \[N\].
     pub force_tr: [f64; 3],
 }
 
@@ -107,7 +107,7 @@ pub struct ContactState {
 }
 
 impl ContactState {
-    /// Total contact force on wheel `side`, track frame [N].
+    /// Total contact force on wheel `side`, track frame \[N\].
     pub fn wheel_force(&self, side: Side) -> Vector3<f64> {
         self.wheels[side.index()]
             .iter()
@@ -158,7 +158,7 @@ impl ContactStats {
 }
 
 /// Which wheels the hybrid mode takes on-line at a table lookup `lookup` when the actual
-/// vertical position is `z` [m] and the roll `roll` [rad] (index 0 right, 1 left): the
+/// vertical position is `z` \[m\] and the roll `roll` \[rad\] (index 0 right, 1 left): the
 /// switching rule of the [module docs](self). Pure.
 pub fn hybrid_online(lookup: &TableLookup, z: f64, roll: f64, params: &HybridParams) -> [bool; 2] {
     let rc = &lookup.contact;
@@ -180,7 +180,7 @@ pub fn hybrid_online(lookup: &TableLookup, z: f64, roll: f64, params: &HybridPar
 }
 
 /// Relative curvatures (A, B) [1/m] fed to Hertz at a point with rolling radius
-/// `rolling_radius` [m], contact angle `contact_angle` [rad] and lateral profile curvatures
+/// `rolling_radius` \[m\], contact angle `contact_angle` \[rad\] and lateral profile curvatures
 /// `curvature_wheel`, `curvature_rail` [1/m] (signs of [`relative_curvatures`]), each raised
 /// to `min_curvature` [1/m]; the flag says whether one was raised. Near-conformal contact
 /// (κ_w + κ_r <= 0, outside Hertz theory, which [`relative_curvatures`] rejects) is
@@ -240,14 +240,14 @@ pub struct ContactModel {
     /// Each wheel's points of the previous evaluation: extra seeds for the hybrid's Newton
     /// search (a tread point still loaded while the table already says flange).
     previous: [WheelContacts; 2],
-    /// Track X of the wheelset at the previous evaluation [m] (to move the previous points
+    /// Track X of the wheelset at the previous evaluation \[m\] (to move the previous points
     /// along the track with it).
     previous_x: f64,
     /// Each wheel's table seeds of the previous (seeded on-line) evaluation, as (seed
-    /// `s_wheel`, `s_wheel` of the point it converged to) [m]: a table seed that has hardly
+    /// `s_wheel`, `s_wheel` of the point it converged to) \[m\]: a table seed that has hardly
     /// moved since leads to the same point, which the previous points already track.
     resolved: [ArrayVec<(f64, f64), 2>; 2],
-    /// The table's jump threshold [m]: a table seed moving less than this between two
+    /// The table's jump threshold \[m\]: a table seed moving less than this between two
     /// evaluations stayed on its branch.
     table_jump_threshold: f64,
     /// Counters.
@@ -494,7 +494,7 @@ impl ContactModel {
     }
 
     /// Newton from each of the wheel's previous points (moved along the track by the distance
-    /// travelled since, `x` the wheelset's track X now [m]) that no point found so far lies
+    /// travelled since, `x` the wheelset's track X now \[m\]) that no point found so far lies
     /// within the merge distance of; a previous point with no minimum left (a tread lifting
     /// off) is dropped. No heap allocation.
     fn refine_previous(&mut self, side: Side, frame: &WheelsetFrame, x: f64) {
@@ -732,7 +732,7 @@ mod tests {
     use super::*;
 
     /// A lookup at the rigid pose (z = 0.001 m, roll = 0.002 rad) with the given table contact
-    /// angles [rad] and second-point gaps [m]; contacts at Y = -0.75 / +0.75 m.
+    /// angles \[rad\] and second-point gaps \[m\]; contacts at Y = -0.75 / +0.75 m.
     fn lookup(angle: [f64; 2], gap: [f64; 2]) -> TableLookup {
         let mut lk = TableLookup::blank();
         lk.contact.z = 0.001;

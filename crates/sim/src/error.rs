@@ -27,19 +27,19 @@ pub enum SimError {
          table (y in [{y_min}, {y_max}] m, yaw in [{yaw_min}, {yaw_max}] rad)"
     )]
     OutsideTable {
-        /// Simulation time [s].
+        /// Simulation time \[s\].
         time: f64,
-        /// Lateral shift [m].
+        /// Lateral shift \[m\].
         y: f64,
-        /// Yaw angle [rad].
+        /// Yaw angle \[rad\].
         yaw: f64,
-        /// The table's lowest lateral shift [m].
+        /// The table's lowest lateral shift \[m\].
         y_min: f64,
-        /// The table's highest lateral shift [m].
+        /// The table's highest lateral shift \[m\].
         y_max: f64,
-        /// The table's lowest yaw [rad].
+        /// The table's lowest yaw \[rad\].
         yaw_min: f64,
-        /// The table's highest yaw [rad].
+        /// The table's highest yaw \[rad\].
         yaw_max: f64,
     },
     /// A contact table that does not fit the model.
@@ -51,7 +51,7 @@ pub enum SimError {
     /// A contact search that failed during the run.
     #[error("contact search failed at t = {time} s on the {side} wheel: {source}")]
     Contact {
-        /// Simulation time [s].
+        /// Simulation time \[s\].
         time: f64,
         /// `"right"` or `"left"`.
         side: &'static str,
@@ -61,7 +61,7 @@ pub enum SimError {
     /// A state variable became NaN or infinite.
     #[error("state variable {variable} became {value} at t = {time} s")]
     NonFinite {
-        /// Simulation time [s].
+        /// Simulation time \[s\].
         time: f64,
         /// Name and unit of the variable.
         variable: &'static str,
@@ -73,7 +73,7 @@ pub enum SimError {
         "state variable {variable} = {value} exceeds its limit {limit} at t = {time} s (runaway)"
     )]
     Runaway {
-        /// Simulation time [s].
+        /// Simulation time \[s\].
         time: f64,
         /// Name and unit of the variable.
         variable: &'static str,
@@ -85,11 +85,11 @@ pub enum SimError {
     /// The adaptive integrator needed a step below its minimum.
     #[error("step size {dt} s fell below the minimum {min_dt} s at t = {time} s")]
     StepTooSmall {
-        /// Simulation time [s].
+        /// Simulation time \[s\].
         time: f64,
-        /// Step tried [s].
+        /// Step tried \[s\].
         dt: f64,
-        /// Minimum [s].
+        /// Minimum \[s\].
         min_dt: f64,
     },
     /// A run that would need more steps or samples than its configured limit (checked before
@@ -114,7 +114,7 @@ pub enum SimError {
          SimConfig.max_steps = {limit}; loosen the tolerances or raise the limit"
     )]
     StepLimit {
-        /// Simulation time reached [s].
+        /// Simulation time reached \[s\].
         time: f64,
         /// Steps taken.
         steps: u64,
@@ -124,7 +124,7 @@ pub enum SimError {
     /// The run was stopped through its [`CancelFlag`](wheelrail_core::CancelFlag).
     #[error("run interrupted at t = {time} s")]
     Interrupted {
-        /// Simulation time reached [s].
+        /// Simulation time reached \[s\].
         time: f64,
     },
     /// Writing or reading a results file failed.

@@ -26,7 +26,7 @@ pub trait OdeSystem {
 pub enum Integrator {
     /// Classical fixed-step RK4.
     Rk4 {
-        /// Step [s], e.g. 5e-5.
+        /// Step \[s\], e.g. 5e-5.
         dt: f64,
     },
     /// Adaptive Dormand-Prince 5(4).
@@ -35,9 +35,9 @@ pub enum Integrator {
         rtol: f64,
         /// Absolute tolerance [state units], e.g. 1e-9.
         atol: f64,
-        /// Largest step [s], e.g. 1e-3.
+        /// Largest step \[s\], e.g. 1e-3.
         max_dt: f64,
-        /// Smallest step before the run stops [s], e.g. 1e-10.
+        /// Smallest step before the run stops \[s\], e.g. 1e-10.
         min_dt: f64,
     },
 }
@@ -79,7 +79,7 @@ impl Integrator {
         Ok(())
     }
 
-    /// The first step to try [s].
+    /// The first step to try \[s\].
     pub fn initial_dt(&self) -> f64 {
         match *self {
             Integrator::Rk4 { dt } => dt,

@@ -69,7 +69,7 @@ pub fn pose(q: &State) -> WheelsetPose {
 /// Mass properties of the wheelset.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WheelsetBody {
-    /// Mass m [kg], e.g. 1568 kg.
+    /// Mass m \[kg\], e.g. 1568 kg.
     pub mass: f64,
     /// Roll moment of inertia $\bar I_{xx}$ [kg m^2], e.g. 656.
     pub ixx: f64,
@@ -121,7 +121,7 @@ pub struct Suspension {
     pub cy: f64,
     /// Vertical damping per side cz [N s/m].
     pub cz: f64,
-    /// Half the lateral spacing of the springs b [m], e.g. 0.6525 (2b = 1.305 m).
+    /// Half the lateral spacing of the springs b \[m\], e.g. 0.6525 (2b = 1.305 m).
     pub half_spacing: f64,
 }
 
@@ -141,7 +141,7 @@ impl Suspension {
 /// Forces and moments acting on the wheelset, summed in the track frame.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Loads {
-    /// Total force [N], track frame.
+    /// Total force \[N\], track frame.
     pub force: Vector3<f64>,
     /// Total moment about the wheelset centre [N m], track frame.
     pub moment: Vector3<f64>,
@@ -223,7 +223,7 @@ pub fn accelerations(
     [lin.x, lin.y, lin.z, yaw_acc, roll_acc, pitch_acc]
 }
 
-/// Kinetic energy of the wheelset [J] (translation plus rotation).
+/// Kinetic energy of the wheelset \[J\] (translation plus rotation).
 pub fn kinetic_energy(body: &WheelsetBody, q: &State) -> f64 {
     let (w, _) = angular_rates(q);
     let v2 = q[6] * q[6] + q[7] * q[7] + q[8] * q[8];

@@ -36,7 +36,7 @@ pub struct RunStats {
     /// (the count of `true` in [`Results::clamped`]).
     #[serde(default)]
     pub clamped_samples: u64,
-    /// Wall-clock time of the integration [s].
+    /// Wall-clock time of the integration \[s\].
     pub wall_time: f64,
 }
 
@@ -58,39 +58,39 @@ pub struct Results {
     pub mode: String,
     /// The configuration as JSON (reproduces the run).
     pub config_json: String,
-    /// Time [s].
+    /// Time \[s\].
     pub t: Vec<f64>,
-    /// Longitudinal position [m].
+    /// Longitudinal position \[m\].
     pub x: Vec<f64>,
-    /// Lateral shift [m].
+    /// Lateral shift \[m\].
     pub y: Vec<f64>,
-    /// Vertical position from the centred rest position [m].
+    /// Vertical position from the centred rest position \[m\].
     pub z: Vec<f64>,
-    /// Roll [rad].
+    /// Roll \[rad\].
     pub roll: Vec<f64>,
-    /// Yaw [rad].
+    /// Yaw \[rad\].
     pub yaw: Vec<f64>,
     /// Lateral velocity [m/s].
     pub vy: Vec<f64>,
     /// Axle spin (pitch rate) [rad/s].
     pub pitch_rate: Vec<f64>,
-    /// Contact angle of the main patch per wheel [rad] (NaN: no contact).
+    /// Contact angle of the main patch per wheel \[rad\] (NaN: no contact).
     pub contact_angle: Vec<[f64; 2]>,
-    /// Track Y of the main patch's contact point per wheel [m] (NaN: no contact).
+    /// Track Y of the main patch's contact point per wheel \[m\] (NaN: no contact).
     pub contact_y: Vec<[f64; 2]>,
-    /// Track Z of the main patch's contact point per wheel [m] (NaN: no contact).
+    /// Track Z of the main patch's contact point per wheel \[m\] (NaN: no contact).
     pub contact_z: Vec<[f64; 2]>,
-    /// Wheel profile coordinate of the main patch per wheel [m] (NaN: no contact).
+    /// Wheel profile coordinate of the main patch per wheel \[m\] (NaN: no contact).
     pub s_wheel: Vec<[f64; 2]>,
-    /// Rolling radius at the main patch per wheel [m] (NaN: no contact).
+    /// Rolling radius at the main patch per wheel \[m\] (NaN: no contact).
     pub rolling_radius: Vec<[f64; 2]>,
-    /// Normal force of the main patch per wheel [N].
+    /// Normal force of the main patch per wheel \[N\].
     pub normal_force: Vec<[f64; 2]>,
-    /// Track-Y component of the total contact force on each wheel [N].
+    /// Track-Y component of the total contact force on each wheel \[N\].
     pub lateral_force: Vec<[f64; 2]>,
-    /// Track-Z component of the total contact force on each wheel [N].
+    /// Track-Z component of the total contact force on each wheel \[N\].
     pub vertical_force: Vec<[f64; 2]>,
-    /// Penetration of the main patch per wheel [m] (NaN: no contact).
+    /// Penetration of the main patch per wheel \[m\] (NaN: no contact).
     pub penetration: Vec<[f64; 2]>,
     /// Patches in contact per wheel.
     pub n_contacts: Vec<[u8; 2]>,
@@ -107,7 +107,7 @@ pub struct Results {
     /// less than 10 % of the static wheel load, where the ratio means nothing).
     pub lv: Vec<[f64; 2]>,
     /// Deepest overlap of each wheel with its rail found by the full on-line search at the
-    /// recorded state [m] (0 when apart): the true geometric interpenetration, whatever the
+    /// recorded state \[m\] (0 when apart): the true geometric interpenetration, whatever the
     /// contact mode used (a diagnostic; for the online mode it is the penetration). NaN when
     /// [`SimConfig::record_true_penetration`] is off.
     pub true_penetration: Vec<[f64; 2]>,

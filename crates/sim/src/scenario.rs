@@ -62,7 +62,7 @@ pub const FLANGE_CLIMB_SPEED: f64 = 6.0;
 /// Friction coefficient of the flange-climb scenario [-] (tuned).
 pub const FLANGE_CLIMB_FRICTION: f64 = 0.6;
 /// Lateral distance of the right rail's crown from the right wheel's flange tip, toward the
-/// field side [m] (tuned).
+/// field side \[m\] (tuned).
 pub const FLANGE_CLIMB_TIP_OFFSET: f64 = 0.006;
 /// Coefficient of restitution of the normal damping [-] (chosen: elastic steel on steel).
 pub const FLANGE_CLIMB_RESTITUTION: f64 = 0.9;
@@ -83,7 +83,7 @@ pub struct FlangeClimbParams {
     pub speed: f64,
     /// Friction coefficient [-] (default [`FLANGE_CLIMB_FRICTION`]).
     pub friction: f64,
-    /// Right rail crown's distance from the right flange tip toward the field side [m]
+    /// Right rail crown's distance from the right flange tip toward the field side \[m\]
     /// (default [`FLANGE_CLIMB_TIP_OFFSET`]).
     pub tip_offset: f64,
 }

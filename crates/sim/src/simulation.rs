@@ -182,7 +182,7 @@ impl OdeSystem for WheelsetSystem {
 #[derive(Clone, Debug)]
 pub struct Simulation {
     system: WheelsetSystem,
-    /// Current time [s].
+    /// Current time \[s\].
     pub t: f64,
     /// Current state.
     pub q: State,
@@ -355,7 +355,7 @@ impl Simulation {
     }
 
     /// The largest time the next step can reach with `t_stop` (RK4: the next grid time or
-    /// `t_stop`; DOPRI5: the controller's proposal), by the rules of [`step`](Self::step) [s].
+    /// `t_stop`; DOPRI5: the controller's proposal), by the rules of [`step`](Self::step) \[s\].
     fn step_reach(&self, t_stop: f64) -> f64 {
         match self.system.cfg.integrator {
             Integrator::Rk4 { dt } => {
@@ -378,7 +378,7 @@ impl Simulation {
         }
     }
 
-    /// Runs to `t_end` [s] (absolute time), recording samples into `results`: the current
+    /// Runs to `t_end` \[s\] (absolute time), recording samples into `results`: the current
     /// state, then every `k * cfg.output_dt` after it and before `t_end`, then `t_end`. The
     /// run ends exactly at `t_end` ([`t`](Self::t) = `t_end`, [`q`](Self::q) the state there).
     ///

@@ -21,7 +21,7 @@ use std::sync::Arc;
 use wheelrail_sim::scenario::{FlangeClimbParams, flange_climb_with};
 use wheelrail_sim::{ContactMode, generate_table, geometry, simulate};
 
-/// Bound on max |dy| and max |dz| [m] (see the module docs).
+/// Bound on max |dy| and max |dz| \[m\] (see the module docs).
 const BOUND: f64 = 1e-12;
 
 #[test]

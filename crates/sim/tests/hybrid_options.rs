@@ -27,7 +27,7 @@ fn cfg() -> SimConfig {
     cfg
 }
 
-/// The state at the table's rigid pose for (y, yaw = 0), pressed down by `dz` [m].
+/// The state at the table's rigid pose for (y, yaw = 0), pressed down by `dz` \[m\].
 fn rigid_state(table: &wheelrail_core::table::ContactTable, y: f64, dz: f64) -> State {
     let lk = table.lookup_simple(y, 0.0).unwrap();
     let mut q = State::zeros();

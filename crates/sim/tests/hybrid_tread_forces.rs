@@ -32,7 +32,7 @@ const TOL: f64 = 1e-3;
 /// Relative tolerance with the default tread Newton correction: both modes then use the same
 /// Eq. 5 point (Newton tolerance 1e-12); achieved 2.1e-11, bound about 5 times that.
 const TOL_NEWTON: f64 = 1e-10;
-/// Lever arm that scales the moment error [m]: half the distance between the contact points.
+/// Lever arm that scales the moment error \[m\]: half the distance between the contact points.
 const ARM: f64 = 0.75;
 
 fn manchester() -> SimConfig {

@@ -21,18 +21,18 @@ use super::spline::{CubicSpline, SplinePoint};
 pub enum Segment {
     /// Straight line $f = a + b\,s$.
     Line {
-        /// Value at s = 0 [m].
+        /// Value at s = 0 \[m\].
         a: f64,
         /// Slope [-].
         b: f64,
     },
     /// Circular arc $f = c_f \pm \sqrt{R^2 - (s - c_s)^2}$.
     Arc {
-        /// Lateral coordinate of the centre [m].
+        /// Lateral coordinate of the centre \[m\].
         cs: f64,
-        /// Height of the centre [m].
+        /// Height of the centre \[m\].
         cf: f64,
-        /// Radius [m], > 0.
+        /// Radius \[m\], > 0.
         r: f64,
         /// `true`: upper half (`+`, centre below the curve); `false`: lower half.
         upper: bool,
@@ -90,9 +90,9 @@ impl Segment {
 /// A section of a profile: a [`Segment`] on the interval `[s0, s1]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Piece {
-    /// Start of the section [m].
+    /// Start of the section \[m\].
     pub s0: f64,
-    /// End of the section [m], > `s0`.
+    /// End of the section \[m\], > `s0`.
     pub s1: f64,
     /// The function on `[s0, s1]`.
     pub segment: Segment,
@@ -152,7 +152,7 @@ impl AnalyticCurve {
         &self.pieces
     }
 
-    /// Lowest and highest lateral coordinate [m].
+    /// Lowest and highest lateral coordinate \[m\].
     pub fn range(&self) -> (f64, f64) {
         (self.pieces[0].s0, self.pieces[self.pieces.len() - 1].s1)
     }
@@ -168,12 +168,12 @@ impl AnalyticCurve {
         Some(i.min(self.pieces.len() - 1))
     }
 
-    /// Exact value and derivatives at `s` [m], or `None` outside the range.
+    /// Exact value and derivatives at `s` \[m\], or `None` outside the range.
     pub fn eval(&self, s: f64) -> Option<SplinePoint> {
         self.piece_index(s).map(|i| self.pieces[i].segment.eval(s))
     }
 
-    /// Knots `(s, f)` spaced about `spacing` [m] apart in arc length, with every section joint
+    /// Knots `(s, f)` spaced about `spacing` \[m\] apart in arc length, with every section joint
     /// (and both ends) as a knot. At a joint the value is the mean of the two sections' values
     /// (they agree to 1.2e-7 m for S1002, exactly for the built-up profiles).
     ///

@@ -91,7 +91,7 @@ pub fn builtin_rail(name: &str) -> Result<RailProfile, ProfileError> {
 // S1002
 // ---------------------------------------------------------------------------------------------
 
-/// Start of the S1002 spline, 0.5 mm inside the flange back [m] (see the module docs).
+/// Start of the S1002 spline, 0.5 mm inside the flange back \[m\] (see the module docs).
 pub const S1002_START: f64 = -0.0695;
 
 /// EN 13715 S1002 coefficients, lengths in mm (profiles.md).
@@ -162,7 +162,7 @@ fn arc_mm(cs: f64, cf: f64, r: f64, upper: bool) -> Segment {
 }
 
 /// The S1002 curve the built-in spline interpolates: [`s1002_sections`] with section C joined
-/// to its neighbours in value and slope (see below), from `start` [m] to +0.060 m.
+/// to its neighbours in value and slope (see below), from `start` \[m\] to +0.060 m.
 ///
 /// EN 13715 designs section C to join B (at S = -26 mm) and D (at -35 mm) with continuous
 /// value, slope and curvature, but its rounded 10-digit coefficients leave value jumps of
@@ -207,7 +207,7 @@ pub fn s1002_curve(start: f64) -> Result<AnalyticCurve, ProfileError> {
 }
 
 /// The EN 13715 S1002 sections A–H in SI exactly as the standard gives them, from `start`
-/// [m] (the flange back is at -0.070 m; the built-in spline starts at [`S1002_START`]) to
+/// \[m\] (the flange back is at -0.070 m; the built-in spline starts at [`S1002_START`]) to
 /// the field side at +0.060 m. The built-in profile uses [`s1002_curve`], which joins section
 /// C to its neighbours.
 pub fn s1002_sections(start: f64) -> Result<AnalyticCurve, ProfileError> {
@@ -344,7 +344,7 @@ pub fn jp1067_wheel() -> WheelProfile {
 }
 
 /// Tangent-continuous rail head: crown arc, shoulder arc, gauge corner arc, straight flank,
-/// symmetric about the rail axis (`s = 0`). All lengths in [m].
+/// symmetric about the rail axis (`s = 0`). All lengths in \[m\].
 ///
 /// Six numbers fix the three arcs and the flank: the radii, the crown width, the head width and
 /// **exactly one** of `shoulder_width` (then the flank inclination follows from tangency) or
@@ -352,23 +352,23 @@ pub fn jp1067_wheel() -> WheelProfile {
 /// ([`uic60`](Self::uic60)); a 1:20 flank can be imposed instead with `flank_slope`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParametricRail {
-    /// Crown radius R1 [m], e.g. 0.300 (UIC60).
+    /// Crown radius R1 \[m\], e.g. 0.300 (UIC60).
     pub crown_radius: f64,
-    /// Width of the crown arc, 2·x1 [m], e.g. 0.020456 (UIC60).
+    /// Width of the crown arc, 2·x1 \[m\], e.g. 0.020456 (UIC60).
     pub crown_width: f64,
-    /// Shoulder radius R2 [m], < R1, e.g. 0.080.
+    /// Shoulder radius R2 \[m\], < R1, e.g. 0.080.
     pub shoulder_radius: f64,
-    /// Width at the shoulder/corner transition, 2·x2 [m], e.g. `Some(0.052053)` (UIC60); `None`
+    /// Width at the shoulder/corner transition, 2·x2 \[m\], e.g. `Some(0.052053)` (UIC60); `None`
     /// when `flank_slope` is given.
     pub shoulder_width: Option<f64>,
-    /// Gauge corner radius R3 [m], < R2, e.g. 0.013.
+    /// Gauge corner radius R3 \[m\], < R2, e.g. 0.013.
     pub corner_radius: f64,
-    /// Head width at the corner/flank transition, 2·x3 [m], e.g. 0.072.
+    /// Head width at the corner/flank transition, 2·x3 \[m\], e.g. 0.072.
     pub head_width: f64,
     /// Flank inclination, lateral run per unit depth [-], e.g. `Some(1.0 / 20.0)`; `None` when
     /// `shoulder_width` is given.
     pub flank_slope: Option<f64>,
-    /// Depth below the crown where the profile ends, on the flank [m], e.g. 0.035.
+    /// Depth below the crown where the profile ends, on the flank \[m\], e.g. 0.035.
     pub flank_depth: f64,
 }
 
@@ -379,7 +379,7 @@ impl Default for ParametricRail {
     }
 }
 
-/// Derived geometry of one half (x >= 0) of a parametric rail head, (x, d) in [m].
+/// Derived geometry of one half (x >= 0) of a parametric rail head, (x, d) in \[m\].
 #[derive(Clone, Copy, Debug)]
 struct RailHalf {
     c1: (f64, f64),
@@ -572,13 +572,13 @@ impl ParametricRail {
         Ok(self.half()?.m)
     }
 
-    /// Width at the shoulder/corner transition, 2·x2 [m]: the given `shoulder_width`, or the
+    /// Width at the shoulder/corner transition, 2·x2 \[m\]: the given `shoulder_width`, or the
     /// one tangency gives.
     pub fn derived_shoulder_width(&self) -> Result<f64, ProfileError> {
         Ok(2.0 * self.half()?.x2)
     }
 
-    /// Depth of the corner/flank transition below the crown [m] (14.303753 mm for UIC60).
+    /// Depth of the corner/flank transition below the crown \[m\] (14.303753 mm for UIC60).
     pub fn flank_start_depth(&self) -> Result<f64, ProfileError> {
         Ok(self.half()?.d3)
     }
@@ -668,7 +668,7 @@ impl ParametricRail {
 // ---------------------------------------------------------------------------------------------
 
 /// Tangent-continuous wheel profile: conical tread, flange root arc, straight flank at the
-/// flange angle, flange tip arc, flange back arc. All lengths in [m], angles in [rad]; frame as
+/// flange angle, flange tip arc, flange back arc. All lengths in \[m\], angles in \[rad\]; frame as
 /// [`WheelProfile`] (`s = 0` on the taping line, flange at negative `s`, $f_w$ up the flange).
 ///
 /// Construction, from the field side: the tread line $f_w = -k\,s$ through the taping line;
@@ -682,24 +682,24 @@ impl ParametricRail {
 pub struct ParametricWheel {
     /// Conicity of the tread, $k = -f_w'$ on the tread [-], e.g. 1/20 or 1/40.
     pub tread_slope: f64,
-    /// Flange height above the taping line [m], e.g. 0.028.
+    /// Flange height above the taping line \[m\], e.g. 0.028.
     pub flange_height: f64,
-    /// Flange angle α, the flank's inclination from the horizontal [rad], in (0, 90°), e.g.
+    /// Flange angle α, the flank's inclination from the horizontal \[rad\], in (0, 90°), e.g.
     /// 65° = 1.1345 (default).
     pub flange_angle: f64,
-    /// Flange root radius [m], e.g. 0.013.
+    /// Flange root radius \[m\], e.g. 0.013.
     pub root_radius: f64,
-    /// Flange tip radius [m], e.g. 0.012.
+    /// Flange tip radius \[m\], e.g. 0.012.
     pub tip_radius: f64,
     /// Flange thickness Sd: lateral distance from the flange back to the flank point 10 mm
-    /// above the taping line [m], e.g. 0.0325.
+    /// above the taping line \[m\], e.g. 0.0325.
     pub flange_thickness: f64,
-    /// Lateral coordinate of the flange back face [m], < 0, e.g. -0.070 (70 mm from the taping
+    /// Lateral coordinate of the flange back face \[m\], < 0, e.g. -0.070 (70 mm from the taping
     /// line).
     pub flange_back: f64,
-    /// Lateral coordinate of the field-side end of the tread [m], > 0, e.g. 0.060.
+    /// Lateral coordinate of the field-side end of the tread \[m\], > 0, e.g. 0.060.
     pub field_width: f64,
-    /// Distance from the flange back at which the spline starts [m], e.g. 0.5e-3 (the back
+    /// Distance from the flange back at which the spline starts \[m\], e.g. 0.5e-3 (the back
     /// face itself is vertical).
     pub back_inset: f64,
 }
@@ -722,7 +722,7 @@ impl Default for ParametricWheel {
     }
 }
 
-/// Derived geometry of a parametric wheel, (s, f) in [m].
+/// Derived geometry of a parametric wheel, (s, f) in \[m\].
 #[derive(Clone, Copy, Debug)]
 struct WheelGeom {
     /// Root arc centre.
@@ -879,12 +879,12 @@ impl ParametricWheel {
         })
     }
 
-    /// Radius of the flange back arc, from the tip top to the vertical back face [m].
+    /// Radius of the flange back arc, from the tip top to the vertical back face \[m\].
     pub fn back_radius(&self) -> Result<f64, ProfileError> {
         Ok(self.geometry()?.rb)
     }
 
-    /// Lateral coordinate of the flange tip (highest point) [m].
+    /// Lateral coordinate of the flange tip (highest point) \[m\].
     pub fn tip_position(&self) -> Result<f64, ProfileError> {
         Ok(self.geometry()?.st)
     }

@@ -23,49 +23,49 @@ use crate::error::ProfileError;
 use super::spline::CubicSpline;
 use super::{RailProfile, WheelProfile};
 
-/// Height above the taping line of the flange thickness point [m].
+/// Height above the taping line of the flange thickness point \[m\].
 pub const SD_HEIGHT: f64 = 0.010;
-/// Depth below the flange tip of the qR point [m].
+/// Depth below the flange tip of the qR point \[m\].
 pub const QR_DEPTH: f64 = 0.002;
-/// Depth below the top of rail of the gauge point [m].
+/// Depth below the top of rail of the gauge point \[m\].
 pub const GAUGE_POINT_DEPTH: f64 = 0.014;
 
 /// Key dimensions of a wheel profile.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WheelDimensions {
-    /// Flange height $S_h$ above the taping line [m], e.g. 0.028 (S1002).
+    /// Flange height $S_h$ above the taping line \[m\], e.g. 0.028 (S1002).
     pub flange_height: f64,
-    /// Flange thickness $S_d$ [m], e.g. 0.0325 (S1002 new).
+    /// Flange thickness $S_d$ \[m\], e.g. 0.0325 (S1002 new).
     pub flange_thickness: f64,
-    /// qR dimension [m], e.g. 0.0108 (S1002 new); negative for a flange lower than 12 mm.
+    /// qR dimension \[m\], e.g. 0.0108 (S1002 new); negative for a flange lower than 12 mm.
     pub qr: f64,
-    /// Flange angle: largest flank inclination from the horizontal [rad], e.g. 1.2217 (70°).
+    /// Flange angle: largest flank inclination from the horizontal \[rad\], e.g. 1.2217 (70°).
     pub flange_angle: f64,
-    /// Lateral coordinate of the flange tip [m], e.g. -0.055 (S1002).
+    /// Lateral coordinate of the flange tip \[m\], e.g. -0.055 (S1002).
     pub tip_s: f64,
-    /// Lateral coordinate of the flank point 10 mm above the taping line [m], e.g. -0.0375.
+    /// Lateral coordinate of the flank point 10 mm above the taping line \[m\], e.g. -0.0375.
     pub sd_s: f64,
-    /// Lateral coordinate of the flank point 2 mm below the flange tip [m], e.g. -0.04829.
+    /// Lateral coordinate of the flank point 2 mm below the flange tip \[m\], e.g. -0.04829.
     pub qr_s: f64,
-    /// Lateral coordinate where the flank is steepest [m].
+    /// Lateral coordinate where the flank is steepest \[m\].
     pub flange_angle_s: f64,
 }
 
 /// Key dimensions of a rail profile.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RailDimensions {
-    /// Lateral coordinate of the top of rail (highest point) [m], e.g. 0 (UIC60).
+    /// Lateral coordinate of the top of rail (highest point) \[m\], e.g. 0 (UIC60).
     pub top_s: f64,
-    /// Height of the top of rail $z_r$ [m], e.g. 0 (built-in rails).
+    /// Height of the top of rail $z_r$ \[m\], e.g. 0 (built-in rails).
     pub top_z: f64,
-    /// Crown radius at the top, $1/|z_r''|$ [m], e.g. 0.300 (UIC60); infinite on a flat top.
+    /// Crown radius at the top, $1/|z_r''|$ \[m\], e.g. 0.300 (UIC60); infinite on a flat top.
     pub crown_radius: f64,
     /// Lateral coordinate of the gauge point, 14 mm below the top on the gauge side (negative
-    /// `s`) [m], e.g. -0.035981 (UIC60), -0.043031 (the canted Manchester rail).
+    /// `s`) \[m\], e.g. -0.035981 (UIC60), -0.043031 (the canted Manchester rail).
     pub gauge_point_s: f64,
-    /// Lateral coordinate of the field-side point 14 mm below the top [m].
+    /// Lateral coordinate of the field-side point 14 mm below the top \[m\].
     pub field_point_s: f64,
-    /// Head width 14 mm below the top [m], e.g. 0.071963 (UIC60, whose nominal 72 mm is the
+    /// Head width 14 mm below the top \[m\], e.g. 0.071963 (UIC60, whose nominal 72 mm is the
     /// width at the corner/flank transitions 14.30 mm below the top).
     pub head_width: f64,
 }

@@ -20,7 +20,7 @@
 //! (points closer than this to the previous kept point are dropped), (2) `shift.y`,
 //! `shift.z`, (3) `rotate` (only 0 is supported: a non-zero value is an error), (4)
 //! `bound.y.min/max`, `bound.z.min/max` (active when min < max), (5) `mirror.y`, `mirror.z`
-//! (negate), (6) `inversion` (reverse the point order), (7) `units.len.f` = `l[User]/l[m]`
+//! (negate), (6) `inversion` (reverse the point order), (7) `units.len.f` = `l[User]/l\[m\]`
 //! (1000: the file is in mm; default 1). `approx.smooth` must be 0 (use [`super::smoothing`]
 //! instead). Unknown keys or blocks are errors, so that no setting is silently ignored.
 //!
@@ -67,9 +67,9 @@ impl ProfileKind {
 pub struct ProfilePoints {
     /// Name (the file stem), e.g. `"MBench_S1002_v3"`.
     pub name: String,
-    /// Lateral coordinates [m], strictly increasing.
+    /// Lateral coordinates \[m\], strictly increasing.
     pub s: Vec<f64>,
-    /// Profile values [m]: $f_w$ for a wheel, $z_r$ for a rail.
+    /// Profile values \[m\]: $f_w$ for a wheel, $z_r$ for a rail.
     pub f: Vec<f64>,
     /// Point weights [-] from a SIMPACK third column (1 where absent); `None` for CSV.
     pub weights: Option<Vec<f64>>,

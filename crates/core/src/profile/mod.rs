@@ -1,6 +1,6 @@
 //! Wheel and rail profiles as C2 cubic splines of one lateral coordinate.
 //!
-//! A profile is a function $f(s)$ of the lateral coordinate `s` [m], positive toward the field
+//! A profile is a function $f(s)$ of the lateral coordinate `s` \[m\], positive toward the field
 //! side (see [`crate::units`]):
 //! - [`WheelProfile`]: radius increment $f_w(s)$, rolling radius $r(s) = r_0 + f_w(s)$, `s = 0`
 //!   on the taping line, flange at negative `s` (positive $f_w$ toward the flange tip).
@@ -35,7 +35,7 @@ pub use spline::{CubicSpline, SplinePoint};
 pub struct ProfileCurve {
     /// Human-readable name, e.g. `"S1002"` or a file name.
     pub name: String,
-    /// The spline $f(s)$, `s` and `f` in [m].
+    /// The spline $f(s)$, `s` and `f` in \[m\].
     pub spline: CubicSpline,
 }
 
@@ -52,7 +52,7 @@ impl ProfileCurve {
         })
     }
 
-    /// Value, slope and second derivative at `s` [m]; an error outside the range.
+    /// Value, slope and second derivative at `s` \[m\]; an error outside the range.
     #[inline]
     pub fn eval(&self, s: f64) -> Result<SplinePoint, ProfileError> {
         self.spline.eval(s, &mut 0)
@@ -71,33 +71,33 @@ impl ProfileCurve {
         self.spline.eval_unchecked(s.clamp(lo, hi), hint)
     }
 
-    /// Lowest and highest lateral coordinate [m].
+    /// Lowest and highest lateral coordinate \[m\].
     #[inline]
     pub fn range(&self) -> (f64, f64) {
         self.spline.range()
     }
 
-    /// The knots `s` [m].
+    /// The knots `s` \[m\].
     pub fn s(&self) -> &[f64] {
         self.spline.knots()
     }
 
-    /// The knot values `f` [m].
+    /// The knot values `f` \[m\].
     pub fn f(&self) -> &[f64] {
         self.spline.values()
     }
 }
 
 /// Rise of a field-side highest point above the taping line beyond which a wheel profile is
-/// taken as mirrored [m] ([`WheelProfile::check_orientation`]).
+/// taken as mirrored \[m\] ([`WheelProfile::check_orientation`]).
 pub const MIRRORED_RISE: f64 = 0.010;
 
 /// A wheel profile: radius increment $f_w(s)$ over the lateral coordinate `s`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WheelProfile {
-    /// The curve $f_w(s)$ [m].
+    /// The curve $f_w(s)$ \[m\].
     pub curve: ProfileCurve,
-    /// Lateral coordinate of the flange back face [m], e.g. -0.070 m for S1002 (70 mm from the
+    /// Lateral coordinate of the flange back face \[m\], e.g. -0.070 m for S1002 (70 mm from the
     /// taping line). The wheelset places its wheels by the flange back spacing, measured
     /// between these faces.
     pub flange_back: f64,
@@ -122,7 +122,7 @@ impl WheelProfile {
         Ok(w)
     }
 
-    /// Wheel profile through mirrored points: `s` [m] grows toward the track centre (flange
+    /// Wheel profile through mirrored points: `s` \[m\] grows toward the track centre (flange
     /// at positive `s`), as in files drawn for the other side; the points are reflected to
     /// `-s` (and reordered) before [`from_points`](Self::from_points).
     pub fn from_points_mirrored(
@@ -158,7 +158,7 @@ impl WheelProfile {
         Ok(())
     }
 
-    /// Sets the lateral coordinate of the flange back face [m]; it must not lie on the field
+    /// Sets the lateral coordinate of the flange back face \[m\]; it must not lie on the field
     /// side of the taping line. The profile's orientation is checked too
     /// ([`check_orientation`](Self::check_orientation)).
     pub fn with_flange_back(mut self, flange_back: f64) -> Result<Self, ProfileError> {
@@ -184,7 +184,7 @@ impl WheelProfile {
 /// A rail profile: head height $z_r(s) \le 0$ over the lateral coordinate `s`, before cant.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RailProfile {
-    /// The curve $z_r(s)$ [m].
+    /// The curve $z_r(s)$ \[m\].
     pub curve: ProfileCurve,
 }
 

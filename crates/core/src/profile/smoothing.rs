@@ -48,9 +48,9 @@ pub struct SmoothingFit {
     pub spline: CubicSpline,
     /// Smoothing parameter λ used [m^3] (with `s`, `f` in m).
     pub lambda: f64,
-    /// Weighted RMS residual $\sqrt{\sum w_i r_i^2 / \sum w_i}$ [m], e.g. 5e-6.
+    /// Weighted RMS residual $\sqrt{\sum w_i r_i^2 / \sum w_i}$ \[m\], e.g. 5e-6.
     pub rms_residual: f64,
-    /// Largest |residual| [m].
+    /// Largest |residual| \[m\].
     pub max_residual: f64,
 }
 
@@ -268,7 +268,7 @@ fn least_squares_line(s: &[f64], f: &[f64], winv: &[f64]) -> (f64, f64) {
     (fm - b * sm, b)
 }
 
-/// Smoothing spline through `(s, f)` [m] with smoothing parameter `lambda` [m^3] >= 0 and
+/// Smoothing spline through `(s, f)` \[m\] with smoothing parameter `lambda` [m^3] >= 0 and
 /// optional weights (> 0, default 1).
 ///
 /// ```
@@ -288,7 +288,7 @@ pub fn smoothing_spline(
     Reinsch::new(s, f, weights)?.fit(lambda)
 }
 
-/// Smoothing spline whose weighted RMS residual is `target_rms` [m] (within 1e-6 relative):
+/// Smoothing spline whose weighted RMS residual is `target_rms` \[m\] (within 1e-6 relative):
 /// λ found by bisection on log λ. `target_rms` must lie in [0, RMS residual of the weighted
 /// least-squares line); 0 gives the natural interpolating spline.
 pub fn smoothing_spline_rms(

@@ -23,7 +23,7 @@ use crate::error::ProfileError;
 /// Value and derivatives of a profile function at one point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SplinePoint {
-    /// f(s) [m].
+    /// f(s) \[m\].
     pub value: f64,
     /// f'(s) [-].
     pub slope: f64,
@@ -44,9 +44,9 @@ impl SplinePoint {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "SplineData", into = "SplineData")]
 pub struct CubicSpline {
-    /// Knots, strictly increasing [m].
+    /// Knots, strictly increasing \[m\].
     knots: Vec<f64>,
-    /// Values at the knots [m].
+    /// Values at the knots \[m\].
     values: Vec<f64>,
     /// Second derivatives at the knots [1/m].
     second: Vec<f64>,
@@ -60,9 +60,9 @@ pub struct CubicSpline {
 /// spline written and read back is bit-for-bit the same function.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct SplineData {
-    /// Knots [m].
+    /// Knots \[m\].
     pub knots: Vec<f64>,
-    /// Values at the knots [m].
+    /// Values at the knots \[m\].
     pub values: Vec<f64>,
     /// Second derivatives at the knots [1/m].
     pub second: Vec<f64>,
@@ -182,12 +182,12 @@ impl CubicSpline {
         })
     }
 
-    /// Knots [m].
+    /// Knots \[m\].
     pub fn knots(&self) -> &[f64] {
         &self.knots
     }
 
-    /// Values at the knots [m].
+    /// Values at the knots \[m\].
     pub fn values(&self) -> &[f64] {
         &self.values
     }
@@ -197,7 +197,7 @@ impl CubicSpline {
         &self.second
     }
 
-    /// Lowest and highest valid argument [m].
+    /// Lowest and highest valid argument \[m\].
     #[inline]
     pub fn range(&self) -> (f64, f64) {
         (self.knots[0], self.knots[self.knots.len() - 1])

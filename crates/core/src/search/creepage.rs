@@ -71,7 +71,7 @@ pub struct Creepages {
 
 impl Creepages {
     /// A force given in the contact frame (fx along t_x, fy along t_y, normal along n), as a
-    /// track-frame vector [N].
+    /// track-frame vector \[N\].
     #[inline]
     pub fn to_track(&self, fx: f64, fy: f64, normal: f64) -> Vector3<f64> {
         Vector3::from(self.t_x) * fx
@@ -80,7 +80,7 @@ impl Creepages {
     }
 }
 
-/// Creepages at `point` for a wheelset in `frame` (yaw angle `yaw` [rad]) moving with
+/// Creepages at `point` for a wheelset in `frame` (yaw angle `yaw` \[rad\]) moving with
 /// `velocity`, normalised by the rolling speed `speed` [m/s] (> 0).
 pub fn creepages(
     frame: &WheelsetFrame,

@@ -22,7 +22,7 @@ pub use creepage::{Creepages, WheelsetVelocity, creepages};
 pub use newton::{NewtonInfo, NewtonParams, SurfaceParams, newton_contact};
 pub use nodal::{MAX_MINIMA, NodalMinimum, NodalParams, NodalSearch};
 
-/// Half-width of the bracket of the robust (near-conformal) search around a nodal minimum [m].
+/// Half-width of the bracket of the robust (near-conformal) search around a nodal minimum \[m\].
 const ROBUST_HALF_WIDTH: f64 = 2e-3;
 
 /// Most contact points reported per wheel.
@@ -39,13 +39,13 @@ pub struct SearchParams {
     pub nodal: NodalParams,
     /// Newton search.
     pub newton: NewtonParams,
-    /// Points with a gap up to this are reported besides those in contact [m] (default: `0`,
+    /// Points with a gap up to this are reported besides those in contact \[m\] (default: `0`,
     /// contact only). The simulation widens it to see a second contact coming.
     pub max_gap: f64,
-    /// Nodal minima up to `max_gap + candidate_margin` are refined by Newton [m] (default:
+    /// Nodal minima up to `max_gap + candidate_margin` are refined by Newton \[m\] (default:
     /// `0.5e-3`): the nodal gap is a vertical distance and coarse, so Newton decides.
     pub candidate_margin: f64,
-    /// Refined points closer than this on the wheel are the same point [m] (default: `0.2e-3`).
+    /// Refined points closer than this on the wheel are the same point \[m\] (default: `0.2e-3`).
     pub merge_distance: f64,
 }
 
@@ -62,13 +62,13 @@ impl Default for SearchParams {
 }
 
 impl SearchParams {
-    /// Sets [`max_gap`](Self::max_gap) [m].
+    /// Sets [`max_gap`](Self::max_gap) \[m\].
     pub fn with_max_gap(mut self, max_gap: f64) -> Self {
         self.max_gap = max_gap;
         self
     }
 
-    /// Sets the nodal search's wheel node spacing [m].
+    /// Sets the nodal search's wheel node spacing \[m\].
     pub fn with_node_spacing(mut self, spacing: f64) -> Self {
         self.nodal.node_spacing = spacing;
         self
@@ -143,7 +143,7 @@ impl ContactSearch {
         &self.params
     }
 
-    /// Sets the reporting gap window [m] (see [`SearchParams::max_gap`]).
+    /// Sets the reporting gap window \[m\] (see [`SearchParams::max_gap`]).
     pub fn set_max_gap(&mut self, max_gap: f64) -> Result<(), ParamError> {
         let mut p = self.params;
         p.max_gap = max_gap;
@@ -180,7 +180,7 @@ impl ContactSearch {
     }
 
     /// Every separate local minimum of the separation on `side` with a gap up to `max_gap`
-    /// [m] (finite, >= 0), refined by Newton, merged, sorted by contact angle (tread first).
+    /// \[m\] (finite, >= 0), refined by Newton, merged, sorted by contact angle (tread first).
     /// No allocation. A frame outside the pose limits
     /// ([`ContactGeometry::check_frame`]) is a [`ContactError::Param`].
     pub fn minima_within(

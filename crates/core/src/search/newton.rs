@@ -37,9 +37,9 @@ pub struct NewtonParams {
     pub max_iterations: u32,
     /// Tolerance on each scaled residual component [m or rad] (default: `1e-12`).
     pub tolerance: f64,
-    /// Step below which the iteration stops at the round-off floor [m] (default: `1e-14`).
+    /// Step below which the iteration stops at the round-off floor \[m\] (default: `1e-14`).
     pub step_tolerance: f64,
-    /// Largest change of a lateral parameter in one iteration [m] (default: `0.004`).
+    /// Largest change of a lateral parameter in one iteration \[m\] (default: `0.004`).
     pub max_step: f64,
 }
 
@@ -57,13 +57,13 @@ impl Default for NewtonParams {
 /// The four surface parameters of one contact.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SurfaceParams {
-    /// Wheel lateral coordinate $s^w_1$ [m].
+    /// Wheel lateral coordinate $s^w_1$ \[m\].
     pub s_wheel: f64,
-    /// Wheel circumferential angle $s^w_2$ [rad].
+    /// Wheel circumferential angle $s^w_2$ \[rad\].
     pub angle_wheel: f64,
-    /// Rail longitudinal coordinate $s^r_1$ [m].
+    /// Rail longitudinal coordinate $s^r_1$ \[m\].
     pub x_rail: f64,
-    /// Rail lateral coordinate $s^r_2$ [m].
+    /// Rail lateral coordinate $s^r_2$ \[m\].
     pub s_rail: f64,
 }
 
@@ -110,7 +110,7 @@ impl NewtonInfo {
     }
 }
 
-/// Weight of the tangency rows in the merit function [m]: a length typical of the contact region.
+/// Weight of the tangency rows in the merit function \[m\]: a length typical of the contact region.
 const MERIT_LENGTH: f64 = 0.01;
 
 /// Residual of Eq. 5, its Jacobian and the surface points at `q`.
@@ -507,12 +507,12 @@ fn circle_gap(
 
 /// Robust contact search for near-conformal contact (e.g. a wheel flange root and a rail
 /// gauge corner of equal radius, where the Jacobian of Eq. 5 is singular along the profile):
-/// the separation of each wheel circle from the rail ([`circle_gap`], well conditioned) is
+/// the separation of each wheel circle from the rail (`circle_gap`, well conditioned) is
 /// minimised over the wheel's lateral coordinate by golden-section search in a bracket around
 /// `guess` (widened up to three times when the minimum sits on its edge). The result satisfies
 /// rows 1, 2 and 4 of Eq. 5 to round-off and row 3 to the flatness of the separation.
 ///
-/// `half_width` [m] must be finite and in (0, 0.05]; the frame and guess are checked as in
+/// `half_width` \[m\] must be finite and in (0, 0.05]; the frame and guess are checked as in
 /// [`newton_contact`].
 pub fn robust_contact(
     geom: &ContactGeometry,

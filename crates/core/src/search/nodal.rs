@@ -38,11 +38,11 @@ use crate::units::Side;
 #[non_exhaustive]
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NodalParams {
-    /// Spacing of the wheel nodes [m] (default: `0.5e-3`).
+    /// Spacing of the wheel nodes \[m\] (default: `0.5e-3`).
     pub node_spacing: f64,
-    /// Spacing of the rail height table [m] (default: `0.1e-3`).
+    /// Spacing of the rail height table \[m\] (default: `0.1e-3`).
     pub rail_spacing: f64,
-    /// Two neighbouring minima separated by a rise smaller than this count as one [m]
+    /// Two neighbouring minima separated by a rise smaller than this count as one \[m\]
     /// (default: `10e-6`): shallow ripples within one tread patch are not separate contacts.
     pub prominence: f64,
 }
@@ -86,15 +86,15 @@ impl NodalParams {
 pub struct NodalMinimum {
     /// Index of the wheel node.
     pub node: usize,
-    /// Wheel lateral coordinate of the node [m].
+    /// Wheel lateral coordinate of the node \[m\].
     pub s_wheel: f64,
-    /// Wheel angle θ* of the yaw-corrected lowest point [rad].
+    /// Wheel angle θ* of the yaw-corrected lowest point \[rad\].
     pub angle_wheel: f64,
-    /// Track X of that point [m].
+    /// Track X of that point \[m\].
     pub x_rail: f64,
-    /// Rail lateral coordinate under it [m].
+    /// Rail lateral coordinate under it \[m\].
     pub s_rail: f64,
-    /// Vertical separation there [m] (+ gap, - overlap).
+    /// Vertical separation there \[m\] (+ gap, - overlap).
     pub gap: f64,
 }
 
@@ -208,7 +208,7 @@ impl RailTable {
     }
 }
 
-/// Widest wheel or rail profile (lateral range of `s`) the nodal search accepts [m]: a wheel
+/// Widest wheel or rail profile (lateral range of `s`) the nodal search accepts \[m\]: a wheel
 /// tread with its flange is about 0.14 m wide and a rail head 0.075 m, so 0.5 m leaves room
 /// for profiles with their surroundings while bounding the node tables (at most
 /// 0.5 m / 1e-5 m = 5e4 wheel nodes per wheel).
@@ -220,9 +220,9 @@ const MAX_FINE_SAMPLES: usize = 1_000_000;
 /// Wheel nodes of one wheel: lateral coordinate, radius and the profile's slope there.
 #[derive(Clone, Debug, Default)]
 struct WheelNodes {
-    /// Profile lateral coordinate [m].
+    /// Profile lateral coordinate \[m\].
     s: Vec<f64>,
-    /// Rolling radius of the circle [m].
+    /// Rolling radius of the circle \[m\].
     radius: Vec<f64>,
     /// dr/ds of the profile [-] (the sign of its own lateral coordinate).
     slope: Vec<f64>,
@@ -290,7 +290,7 @@ impl NodalSearch {
         &self.params
     }
 
-    /// Lateral coordinates of the wheel nodes of `side` [m].
+    /// Lateral coordinates of the wheel nodes of `side` \[m\].
     pub fn nodes(&self, side: Side) -> &[f64] {
         &self.wheel[side.index()].s
     }

@@ -21,12 +21,12 @@ use super::{ContactTable, JumpEdges, NodeRecord, TableMeta};
 #[derive(Clone, Debug, PartialEq)]
 pub struct GenerateParams {
     /// Change of the primary `s_wheel` across a cell edge above which the edge may be a
-    /// contact-point jump [m] (default: `1e-3`, 1 mm); see the [table docs](super).
+    /// contact-point jump \[m\] (default: `1e-3`, 1 mm); see the [table docs](super).
     pub jump_threshold: f64,
     /// Bisection steps with the solver on an edge whose primary `s_wheel` changes by more
     /// than `jump_threshold` without second-point evidence of a branch switch (rule 3 of the
     /// [table docs](super)); 0 keeps the data rules only (default: `6`, at most
-    /// [`MAX_REFINE_STEPS`]).
+    /// `MAX_REFINE_STEPS` = 60).
     pub refine_steps: u32,
     /// Show a progress bar on stderr (default: `false`). Needs the crate feature `progress`;
     /// without it this flag is ignored. The bar is hidden when stderr is not a terminal.
@@ -57,7 +57,7 @@ impl Default for GenerateParams {
 }
 
 impl GenerateParams {
-    /// Sets [`jump_threshold`](Self::jump_threshold) [m].
+    /// Sets [`jump_threshold`](Self::jump_threshold) \[m\].
     pub fn with_jump_threshold(mut self, jump_threshold: f64) -> Self {
         self.jump_threshold = jump_threshold;
         self
@@ -134,7 +134,7 @@ impl ContactTable {
     /// `yaw_axis`, in parallel (rayon), then marks the jump cells (see the
     /// [table docs](super)).
     ///
-    /// `y_axis` [m] needs at least 2 values, `yaw_axis` [rad] at least 1 (a single yaw gives
+    /// `y_axis` \[m\] needs at least 2 values, `yaw_axis` \[rad\] at least 1 (a single yaw gives
     /// a table interpolated in `y` only); both strictly increasing and finite, not
     /// necessarily uniform (refine `y` near the flange). `solve` must return the rigid contact
     /// at that `(y, yaw)`; its own `y`/`yaw` fields are not used.

@@ -247,7 +247,7 @@ fn inv_norm(x: f64) -> f64 {
 }
 
 /// Writes the interpolated values `v` into `out` as a point of `side` with `penetration`
-/// [m], renormalising the normal (components 7..10).
+/// \[m\], renormalising the normal (components 7..10).
 #[inline(always)]
 fn write_point(out: &mut ContactPoint, v: &[f64; POINT_LEN], side: Side, penetration: f64) {
     let inv = inv_norm(v[7] * v[7] + v[8] * v[8] + v[9] * v[9]);
@@ -344,7 +344,7 @@ impl TableLookup {
 }
 
 impl ContactTable {
-    /// Interpolated rigid contact at lateral shift `y` [m] and yaw `yaw` [rad], with the
+    /// Interpolated rigid contact at lateral shift `y` \[m\] and yaw `yaw` \[rad\], with the
     /// table's [`policy`](Self::policy) outside the axes (default: clamp and flag).
     ///
     /// No heap allocation; O(1) on uniform axes or near the previous query in `cache`.

@@ -53,7 +53,7 @@
 //!
 //! # Files
 //! [`ContactTable::save`] / [`ContactTable::load`] (feature `hdf5`) use the HDF5 layout
-//! described in the [`hdf5`](self::hdf5) module, readable with h5py alone.
+//! described in the [`hdf5`] module, readable with h5py alone.
 
 mod generate;
 #[cfg(feature = "hdf5")]
@@ -84,21 +84,21 @@ pub const POINT_LEN: usize = 14;
 /// point's datasets carry the suffix `_2`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PointField {
-    /// Wheel lateral surface parameter $s^w_1$ [m].
+    /// Wheel lateral surface parameter $s^w_1$ \[m\].
     SWheel,
-    /// Wheel circumferential surface parameter $s^w_2$ [rad].
+    /// Wheel circumferential surface parameter $s^w_2$ \[rad\].
     AngleWheel,
-    /// Rail lateral surface parameter $s^r_2$ [m].
+    /// Rail lateral surface parameter $s^r_2$ \[m\].
     SRail,
-    /// Rail longitudinal surface parameter $s^r_1$ [m].
+    /// Rail longitudinal surface parameter $s^r_1$ \[m\].
     XRail,
-    /// Contact point on the rail, track frame [m] (3 components).
+    /// Contact point on the rail, track frame \[m\] (3 components).
     Position,
     /// Unit contact normal, rail to wheel, track frame [-] (3 components).
     Normal,
-    /// Rolling radius [m].
+    /// Rolling radius \[m\].
     RollingRadius,
-    /// Contact angle δ [rad].
+    /// Contact angle δ \[rad\].
     ContactAngle,
     /// Lateral curvature of the wheel profile [1/m].
     CurvatureWheel,
@@ -251,7 +251,7 @@ impl PointRecord {
         Self { values: v }
     }
 
-    /// The contact point with these fields on side `side` with penetration `penetration` [m].
+    /// The contact point with these fields on side `side` with penetration `penetration` \[m\].
     pub fn to_contact(&self, side: Side, penetration: f64) -> ContactPoint {
         let v = &self.values;
         ContactPoint {
@@ -270,7 +270,7 @@ impl PointRecord {
         }
     }
 
-    /// Wheel lateral surface parameter [m].
+    /// Wheel lateral surface parameter \[m\].
     #[inline]
     pub fn s_wheel(&self) -> f64 {
         self.values[0]
@@ -290,7 +290,7 @@ pub struct WheelRecord {
     pub primary: PointRecord,
     /// The second-point candidate; all zeros when [`has_second`](Self::has_second) is false.
     pub second: PointRecord,
-    /// Gap at the second point [m], >= 0; +infinity when there is none.
+    /// Gap at the second point \[m\], >= 0; +infinity when there is none.
     pub second_gap: f64,
     /// Whether a second-point candidate exists at this node.
     pub has_second: bool,
@@ -331,9 +331,9 @@ impl WheelRecord {
 /// its `(y, yaw)`, which are the node's coordinates.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct NodeRecord {
-    /// Wheelset vertical position [m] (+ up).
+    /// Wheelset vertical position \[m\] (+ up).
     pub z: f64,
-    /// Wheelset roll angle φ [rad] (+ lifts the left wheel).
+    /// Wheelset roll angle φ \[rad\] (+ lifts the left wheel).
     pub roll: f64,
     /// Per wheel, index 0 right, 1 left.
     pub wheels: [WheelRecord; 2],
@@ -558,16 +558,16 @@ pub const JUMP_EDGE_YAW_AT_Y1: u8 = 8;
 /// ```
 #[derive(Clone, PartialEq)]
 pub struct ContactTable {
-    /// Lateral shift axis [m], strictly increasing, at least 2 values.
+    /// Lateral shift axis \[m\], strictly increasing, at least 2 values.
     y: Axis,
-    /// Yaw axis [rad], strictly increasing, 1 value or more.
+    /// Yaw axis \[rad\], strictly increasing, 1 value or more.
     yaw: Axis,
     /// Node records, y-major: node `(i, j)` at `i * n_yaw + j`.
     nodes: Vec<NodeRecord>,
     /// Per side, per cell (y-major, `(n_y - 1) * max(n_yaw - 1, 1)`): jump code, 0 for a
     /// smooth cell, else the `JUMP_EDGE_*` bits of its jump edges.
     jump: [Vec<u8>; 2],
-    /// Jump threshold the cells were marked with [m].
+    /// Jump threshold the cells were marked with \[m\].
     jump_threshold: f64,
     /// Provenance.
     meta: TableMeta,
@@ -598,7 +598,7 @@ impl fmt::Debug for ContactTable {
 
 impl ContactTable {
     /// A table from node records given in y-major order (node `(i, j)` at `i * yaw.len() + j`),
-    /// marking jump cells with `jump_threshold` [m] by the data rules 1-2 of the
+    /// marking jump cells with `jump_threshold` \[m\] by the data rules 1-2 of the
     /// [module docs](self) (rule 3 needs the solver: [`generate`](Self::generate)).
     ///
     /// Errors: an axis with too few points (`y` needs 2, `yaw` 1), not strictly increasing or
@@ -667,13 +667,13 @@ impl ContactTable {
         (self.y.len() - 1, self.yaw.len().saturating_sub(1).max(1))
     }
 
-    /// Lateral shift axis [m].
+    /// Lateral shift axis \[m\].
     #[inline]
     pub fn y(&self) -> &[f64] {
         self.y.values()
     }
 
-    /// Yaw axis [rad].
+    /// Yaw axis \[rad\].
     #[inline]
     pub fn yaw(&self) -> &[f64] {
         self.yaw.values()
@@ -717,7 +717,7 @@ impl ContactTable {
         self.jump[side.index()].iter().filter(|&&c| c != 0).count()
     }
 
-    /// Threshold on the primary `s_wheel` change across an edge used to mark jumps [m].
+    /// Threshold on the primary `s_wheel` change across an edge used to mark jumps \[m\].
     pub fn jump_threshold(&self) -> f64 {
         self.jump_threshold
     }

@@ -28,11 +28,11 @@ use super::{ContactTable, GenerateParams, TableMeta};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SyntheticModel {
     /// Shift toward the flange at which a wheel's contact jumps to the flange, at zero yaw
-    /// [m] (default `0.006`).
+    /// \[m\] (default `0.006`).
     pub jump_y: f64,
     /// Change of the jump shift with σψ [m/rad] (default `0.05`).
     pub jump_yaw_slope: f64,
-    /// Half-width of the band around the jump where the second point exists [m] (default
+    /// Half-width of the band around the jump where the second point exists \[m\] (default
     /// `0.003`).
     pub second_band: f64,
 }
@@ -57,12 +57,12 @@ pub enum Branch {
 }
 
 impl SyntheticModel {
-    /// Jump shift $u_j(ψ)$ of the wheel on `side` [m].
+    /// Jump shift $u_j(ψ)$ of the wheel on `side` \[m\].
     pub fn jump_u(&self, side: Side, yaw: f64) -> f64 {
         self.jump_y + self.jump_yaw_slope * side.sign() * yaw
     }
 
-    /// The lateral shift `y` at which the wheel on `side` jumps, at `yaw` [m].
+    /// The lateral shift `y` at which the wheel on `side` jumps, at `yaw` \[m\].
     pub fn jump_y_at(&self, side: Side, yaw: f64) -> f64 {
         side.sign() * self.jump_u(side, yaw)
     }
@@ -76,7 +76,7 @@ impl SyntheticModel {
         }
     }
 
-    /// Wheel profile coordinate of `branch` on `side` at `(y, yaw)` [m].
+    /// Wheel profile coordinate of `branch` on `side` at `(y, yaw)` \[m\].
     pub fn s_wheel(&self, branch: Branch, side: Side, y: f64, yaw: f64) -> f64 {
         let (sg, u) = (side.sign(), side.sign() * y);
         match branch {
@@ -122,7 +122,7 @@ impl SyntheticModel {
         }
     }
 
-    /// Wheelset vertical position $z(y, ψ)$ [m].
+    /// Wheelset vertical position $z(y, ψ)$ \[m\].
     pub fn z(&self, y: f64, yaw: f64) -> f64 {
         let flange: f64 = Side::BOTH
             .iter()
@@ -131,7 +131,7 @@ impl SyntheticModel {
         0.05 * y * y + 0.01 * y * yaw + 0.2 * flange
     }
 
-    /// Wheelset roll $φ(y, ψ)$ [rad].
+    /// Wheelset roll $φ(y, ψ)$ \[rad\].
     pub fn roll(&self, y: f64, yaw: f64) -> f64 {
         let flange: f64 = Side::BOTH
             .iter()

@@ -23,7 +23,7 @@ use crate::units::Side;
 
 use super::{ContactTable, PointField, PointRecord, model_json};
 
-/// Largest difference in z and `s_wheel` between a stored node and its recomputation [m].
+/// Largest difference in z and `s_wheel` between a stored node and its recomputation \[m\].
 ///
 /// The rigid solver converges each node to about 1e-12 m, and a cold recomputation lands on
 /// the stored node bit for bit (measured over the 105 nodes of an S1002/UIC60 table in
@@ -33,12 +33,12 @@ use super::{ContactTable, PointField, PointRecord, model_json};
 pub const VERIFY_LENGTH_TOL: f64 = 1e-6;
 
 /// Largest difference in roll and contact angle between a stored node and its
-/// recomputation [rad] (1e-5 rad, the angle an error of [`VERIFY_LENGTH_TOL`] makes over the
+/// recomputation \[rad\] (1e-5 rad, the angle an error of [`VERIFY_LENGTH_TOL`] makes over the
 /// 0.1 m radius of curvature of a flange root).
 pub const VERIFY_ANGLE_TOL: f64 = 1e-5;
 
 impl ContactTable {
-    /// Checks the table against `geom` (see the [module docs](self)): the stored model,
+    /// Checks the table against `geom` (see the module docs of `wheelrail_core::table::verify`): the stored model,
     /// every point on the profiles, five nodes recomputed with the default rigid solver.
     ///
     /// Errors: [`TableError::Mismatch`] naming the first disagreement (the node, the

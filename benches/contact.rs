@@ -42,8 +42,8 @@
 //! drifts by 0.1 µm per iteration.
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::newton::contact_point_at;
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::{ContactSearch, NewtonParams, SurfaceParams, newton_contact};
 use wheelrail_core::{
     CreepInput, FastsimParams, FastsimWorkspace, HertzShape, Material, RigidContact, Side,
@@ -623,7 +623,7 @@ fn table_generation(c: &mut Criterion) {
     use std::sync::Arc;
     use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset};
     use wheelrail_core::profile::builtin::{s1002, uic60};
-    use wheelrail_core::rigid::RigidParams;
+    use wheelrail_core::search::rigid::RigidParams;
     use wheelrail_core::table::{ContactTable, GenerateParams};
     let lin = |a: f64, b: f64, n: usize| -> Vec<f64> {
         (0..n)

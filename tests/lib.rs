@@ -30,7 +30,7 @@ use wheelrail_core::analysis::geometry_curves;
 use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset};
 use wheelrail_core::profile::builtin::{s1002, uic60};
 use wheelrail_core::profile::io::{read_rail_file, read_wheel_file};
-use wheelrail_core::rigid::RigidParams;
+use wheelrail_core::search::rigid::RigidParams;
 use wheelrail_core::table::{ContactTable, GenerateParams};
 use wheelrail_sim::simulation::{generate_table, geometry};
 use wheelrail_sim::{ContactMode, Results, scenario, simulate};

@@ -17,7 +17,7 @@ use std::time::Instant;
 use wheelrail_core::analysis::table_accuracy;
 use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset};
 use wheelrail_core::profile::builtin::{s1002, uic60};
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::table::{ContactTable, GenerateParams};
 use wheelrail_core::units::Side;
 

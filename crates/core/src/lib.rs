@@ -1,11 +1,27 @@
 //! # wheelrail-core
 //!
 //! Wheel/rail contact for railway vehicle dynamics, after the on-line/off-line hybrid contact
-//! algorithm of Sugiyama & Suda (2009): cubic-spline wheel and rail [profiles](profile),
-//! wheelset and track [geometry] (paper Sec. 2), and the contact mechanics kernels.
+//! algorithm of Sugiyama & Suda (2009). The folders are the pipeline, each using only those
+//! above it:
 //!
-//! Units and sign conventions are fixed once, in [`units`]: SI everywhere, forces acting on
-//! the wheel.
+//! ```text
+//! profile     wheel and rail cross-sections as cubic splines (paper Sec. 2)
+//!    |
+//! geometry    Wheelset, Track, their placement (ContactGeometry), poses and frames (Eq. 1-4)
+//!    |
+//! search      contact points: nodal detection, Newton on Eq. 5, the rigid contact, creepages
+//!    |
+//! table       the off-line contact table of rigid contacts over (y, yaw) and its lookup
+//!
+//! mechanics   one patch: Hertz ellipse, Kalker coefficients, normal force law, creep models
+//!             (FASTSIM, linear); independent of the geometry
+//!
+//! analysis    equivalent conicity and geometry curves (uses geometry, search and table)
+//! ```
+//!
+//! The contact element that joins a search (or the table) with the mechanics per wheel, the
+//! hybrid switch, still lives in `wheelrail-sim` (`contact_model`). Units and sign conventions
+//! are fixed once, in [`units`]: SI everywhere, forces acting on the wheel.
 //!
 //! ## When not to use it
 //! The contact model is Hertzian (elliptic patches from the local curvatures) with FASTSIM
@@ -15,16 +31,10 @@
 
 pub mod analysis;
 pub mod cancel;
-pub mod contact;
-pub mod creep;
 pub mod error;
-pub mod fastsim;
 pub mod geometry;
-pub mod hertz;
-pub mod kalker;
-pub mod normal_force;
+pub mod mechanics;
 pub mod profile;
-pub mod rigid;
 pub mod search;
 pub mod table;
 pub mod units;
@@ -34,20 +44,20 @@ pub use analysis::{
     equivalent_conicity_from_delta_r, geometry_curves,
 };
 pub use cancel::CancelFlag;
-pub use contact::{ContactPoint, RigidContact, RigidWheelContact};
-pub use creep::{CreepForces, CreepInput, CreepModel, CreepSolver, kalker_linear};
 pub use error::{
     ContactError, Error, FileFormatError, ParamError, ProfileError, Result, TableError,
 };
-pub use fastsim::{
+pub use geometry::{ContactGeometry, RailOffset, Track, Wheelset, WheelsetFrame, WheelsetPose};
+pub use mechanics::creep::fastsim::{
     Discretisation, FastsimMaps, FastsimParams, FastsimWorkspace, Flexibility, TractionBound,
     fastsim, fastsim_into, fastsim_maps,
 };
-pub use geometry::{ContactGeometry, RailOffset, Track, Wheelset, WheelsetFrame, WheelsetPose};
-pub use hertz::{HertzContact, HertzShape, Material, hertz, relative_curvatures};
-pub use kalker::{KalkerCoefficients, kalker_coefficients};
-pub use normal_force::{Damping, NormalForce, NormalForceLaw};
+pub use mechanics::creep::{CreepForces, CreepInput, CreepModel, CreepSolver, kalker_linear};
+pub use mechanics::hertz::{HertzContact, HertzShape, Material, hertz, relative_curvatures};
+pub use mechanics::kalker::{KalkerCoefficients, kalker_coefficients};
+pub use mechanics::normal_force::{Damping, NormalForce, NormalForceLaw};
 pub use profile::{CubicSpline, RailProfile, SplinePoint, WheelProfile};
+pub use search::point::{ContactPoint, RigidContact, RigidWheelContact};
 pub use table::{
     ContactTable, GenerateParams, LookupCache, MAX_TABLE_NODES, NodeRecord, OutOfTablePolicy,
     TableLookup, TableMeta, model_json,

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use proptest::prelude::*;
-use wheelrail_core::kalker::{TABLE_A_OVER_B, TABLE_B_OVER_A};
+use wheelrail_core::mechanics::kalker::{TABLE_A_OVER_B, TABLE_B_OVER_A};
 use wheelrail_core::{
     CreepInput, CreepModel, CreepSolver, Discretisation, FastsimParams, Flexibility, HertzShape,
     Material, TractionBound, fastsim, fastsim_maps, hertz, kalker_coefficients, kalker_linear,

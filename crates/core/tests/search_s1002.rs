@@ -11,8 +11,8 @@ use std::sync::Arc;
 use proptest::prelude::*;
 use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset, WheelsetPose};
 use wheelrail_core::profile::builtin::{s1002, uic60};
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::newton::residual;
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::{
     ContactSearch, MAX_MINIMA, NodalMinimum, SearchParams, SurfaceParams, WheelContacts,
 };
@@ -270,7 +270,7 @@ fn flanging_wheel_jumps_to_the_flange_with_two_points_in_a_range_of_shifts() {
 /// The reference is independent of the nodal search: Newton on Eq. 5 started from a dense grid
 /// of guesses (every 1 mm of the wheel, five wheel angles up to ±0.12 rad, the rail point
 /// under it), keeping each converged point in overlap. At 45 mrad yaw a flange contact leads
-/// the axle plane by 40 mm (θ ≈ 0.1 rad); a lead computed from the rail's slope under the
+/// the axle plane by 46 mm (θ ≈ 0.1 rad); a lead computed from the rail's slope under the
 /// circle's lowest point misjudged the gap there by 0.5 mm and missed overlaps of 55 µm
 /// (found in a yawed flange climb, issue 11). Bound on the penetration difference: 1e-9 m,
 /// both sides converge Newton to 1e-12.
@@ -280,7 +280,8 @@ fn yawed_flange_overlaps_are_all_detected() {
     let mut search = ContactSearch::new(g.clone(), &SearchParams::default()).unwrap();
     let mut found = WheelContacts::new();
     let (mut checked, mut flange) = (0, 0);
-    for &y in &[0.006, 0.007, 0.008, 0.009] {
+    // both flanging wheels: the left at y > 0, the right at y < 0
+    for &y in &[-0.009, -0.008, -0.007, -0.006, 0.006, 0.007, 0.008, 0.009] {
         for &yaw in &[-0.045, -0.02, 0.02, 0.045] {
             for &press in &[2e-5, 1e-4] {
                 let pose = pressed(&g, y, yaw, press);
@@ -329,10 +330,10 @@ fn yawed_flange_overlaps_are_all_detected() {
         }
     }
     // every pose and wheel has its point, and the flanging wheel is on its flange (> 57 deg)
-    assert!(checked >= 2 * 32, "only {checked} reference points");
+    assert!(checked >= 2 * 64, "only {checked} reference points");
     assert!(
-        flange >= 10,
-        "only {flange} flange points (12 at this commit)"
+        flange >= 20,
+        "only {flange} flange points (24 at this commit, 12 per side)"
     );
 }
 

@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset};
 use wheelrail_core::profile::builtin::{s1002, uic60};
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::table::{
     ContactTable, GenerateParams, NodeRecord, PointField, VERIFY_LENGTH_TOL,
 };

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset, WheelsetPose};
 use wheelrail_core::profile::builtin::{s1002, uic60};
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::{ContactSearch, SearchParams, SurfaceParams, WheelContacts};
 use wheelrail_core::units::Side;
 

@@ -22,7 +22,7 @@ use wheelrail_core::analysis::{
     ConicityParams, ContactJump, EquivalentConicity, GeometryCurves, equivalent_conicities,
 };
 use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset, WheelsetPose};
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::{
     ContactSearch, NodalParams, NodalSearch, SearchParams, WheelContacts,
 };

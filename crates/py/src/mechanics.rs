@@ -224,8 +224,8 @@ fn params(
             )));
         }
     };
-    let nx = nx.check("nx", 1, wc::fastsim::MAX_GRID)?;
-    let ny = ny.check("ny", 1, wc::fastsim::MAX_GRID)?;
+    let nx = nx.check("nx", 1, wc::mechanics::creep::fastsim::MAX_GRID)?;
+    let ny = ny.check("ny", 1, wc::mechanics::creep::fastsim::MAX_GRID)?;
     let p = wc::FastsimParams::new(nx, ny).map_err(PyWrError::from)?;
     Ok(p.with_bound(b).with_flexibility(f).with_discretisation(d))
 }

@@ -10,7 +10,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use wheelrail_core::Side;
-use wheelrail_core::rigid::RigidParams;
+use wheelrail_core::search::rigid::RigidParams;
 use wheelrail_core::table::synthetic::SyntheticModel;
 use wheelrail_core::table::{
     ContactTable, GenerateParams, LookupCache, OutOfTablePolicy, PointField, TableLookup,

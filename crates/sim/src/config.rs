@@ -3,11 +3,11 @@
 use std::str::FromStr;
 
 use serde::{Deserialize, Serialize};
-use wheelrail_core::creep::CreepModel;
 use wheelrail_core::error::{ParamError, ensure_param, ensure_positive};
 use wheelrail_core::geometry::{Track, Wheelset};
-use wheelrail_core::hertz::Material;
-use wheelrail_core::normal_force::Damping;
+use wheelrail_core::mechanics::creep::CreepModel;
+use wheelrail_core::mechanics::hertz::Material;
+use wheelrail_core::mechanics::normal_force::Damping;
 use wheelrail_core::search::SearchParams;
 use wheelrail_core::table::MAX_TABLE_NODES;
 

@@ -53,13 +53,13 @@ use std::sync::Arc;
 
 use arrayvec::ArrayVec;
 use nalgebra::Vector3;
-use wheelrail_core::contact::ContactPoint;
-use wheelrail_core::creep::{CreepForces, CreepInput, CreepSolver};
 use wheelrail_core::error::ContactError;
 use wheelrail_core::geometry::{ContactGeometry, WheelsetFrame};
-use wheelrail_core::hertz::{HertzContact, HertzShape, Material, relative_curvatures};
-use wheelrail_core::normal_force::NormalForceLaw;
+use wheelrail_core::mechanics::creep::{CreepForces, CreepInput, CreepSolver};
+use wheelrail_core::mechanics::hertz::{HertzContact, HertzShape, Material, relative_curvatures};
+use wheelrail_core::mechanics::normal_force::NormalForceLaw;
 use wheelrail_core::search::newton::{contact_point_at, robust_contact};
+use wheelrail_core::search::point::ContactPoint;
 use wheelrail_core::search::{
     ContactSearch, Creepages, MAX_POINTS, SurfaceParams, WheelContacts, WheelsetVelocity, creepages,
 };

@@ -43,11 +43,11 @@
 //!   e from 0.6 up; only e ≤ 0.4 (χ ≥ 14 s/m, not a steel restitution) makes the climb
 //!   continuous, and no damping moves the peak of z earlier than 0.19 s (the paper: 0.14 s).
 
-use wheelrail_core::creep::CreepModel;
-use wheelrail_core::fastsim::FastsimParams;
 use wheelrail_core::geometry::{RailOffset, Track, Wheelset};
-use wheelrail_core::hertz::Material;
-use wheelrail_core::normal_force::Damping;
+use wheelrail_core::mechanics::creep::CreepModel;
+use wheelrail_core::mechanics::creep::fastsim::FastsimParams;
+use wheelrail_core::mechanics::hertz::Material;
+use wheelrail_core::mechanics::normal_force::Damping;
 use wheelrail_core::profile::CubicSpline;
 use wheelrail_core::profile::builtin::{builtin_rail, builtin_wheel};
 use wheelrail_core::units::Side;

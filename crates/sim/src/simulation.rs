@@ -6,7 +6,7 @@ use std::time::Instant;
 use nalgebra::{Matrix2, Vector2};
 use wheelrail_core::CancelFlag;
 use wheelrail_core::geometry::{ContactGeometry, WheelsetFrame};
-use wheelrail_core::rigid::{RigidParams, RigidSolver};
+use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::table::{ContactTable, GenerateParams};
 use wheelrail_core::units::Side;
 

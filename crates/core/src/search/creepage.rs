@@ -23,9 +23,9 @@
 
 use nalgebra::Vector3;
 
-use crate::contact::ContactPoint;
 use crate::error::{ParamError, ensure_param};
 use crate::geometry::WheelsetFrame;
+use crate::search::point::ContactPoint;
 
 /// Velocities of the wheelset (track frame).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]

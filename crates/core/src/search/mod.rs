@@ -9,14 +9,16 @@
 pub mod creepage;
 pub mod newton;
 pub mod nodal;
+pub mod point;
+pub mod rigid;
 
 use std::sync::Arc;
 
 use arrayvec::ArrayVec;
 
-use crate::contact::ContactPoint;
 use crate::error::{ContactError, ParamError, ensure_param};
 use crate::geometry::{ContactGeometry, WheelsetFrame, WheelsetPose};
+use crate::search::point::ContactPoint;
 use crate::units::Side;
 pub use creepage::{Creepages, WheelsetVelocity, creepages};
 pub use newton::{NewtonInfo, NewtonParams, SurfaceParams, newton_contact};

@@ -24,9 +24,9 @@
 use arrayvec::ArrayVec;
 use nalgebra::{Matrix4, Vector3, Vector4};
 
-use crate::contact::ContactPoint;
 use crate::error::{ContactError, ParamError, ensure_param};
 use crate::geometry::{ContactGeometry, RailPoint, WheelPoint, WheelsetFrame};
+use crate::search::point::ContactPoint;
 use crate::units::Side;
 
 /// Parameters of the Newton search.

@@ -17,7 +17,7 @@
 //! $$\theta = \varphi + \arcsin\frac{a_1 r_l}{R},\qquad R = \sqrt{a_0^2 + a_2^2},\quad
 //! \tan\varphi = a_2 / a_0,$$
 //! so $\theta \approx -r_l \sin\psi$ for yaw ψ (the contact-point lead of a yawed wheel:
-//! about 0.1 rad and 40 mm on a 65 deg flange at 45 mrad), and θ = 0 without yaw. The locus
+//! about 0.1 rad and 46 mm on a 65 deg flange at 45 mrad), and θ = 0 without yaw. The locus
 //! depends on the wheel alone, so it is exact however the rail's slope changes under the
 //! circle (a gauge corner of 13 mm radius turns by tens of degrees over the 2 mm the point
 //! moves laterally); the vertical gap along it is least where the wheel touches, and is
@@ -88,7 +88,7 @@ pub struct NodalMinimum {
     pub node: usize,
     /// Wheel lateral coordinate of the node \[m\].
     pub s_wheel: f64,
-    /// Wheel angle θ* of the yaw-corrected lowest point \[rad\].
+    /// Wheel angle θ of the node's contact-locus point \[rad\] (module docs; 0 without yaw).
     pub angle_wheel: f64,
     /// Track X of that point \[m\].
     pub x_rail: f64,
@@ -496,10 +496,13 @@ impl Circle {
     }
 }
 
-/// Largest |sin(θ - φ)| of a contact-locus point (module docs): sin 0.5, the half-angle of
-/// the circle's arc a contact can lead by. A wheel surface slope times tan ψ beyond it (a
-/// near-vertical flange back at large yaw) is capped there.
-const MAX_LOCUS_SIN: f64 = 0.479_425_538_604_203;
+/// Largest |sin(θ - φ)| of a contact-locus point (module docs). The locus exists where
+/// |a_1 r_l / R| <= 1, i.e. |r_l tan ψ| <= 1 about; beyond it (a near-vertical flange back
+/// at a yaw far outside running, e.g. r_l = 2.75 on a 70 deg flange at ψ > 0.35 rad) no point
+/// of the circle has a normal without X component, and the nearest one, at sin δ = 0.99
+/// (δ = 1.43 rad), is taken. An outside review found real flange overlaps at θ = 0.57 rad
+/// (roll 0.1, yaw 0.3) that an earlier cap of sin 0.5 cut off.
+const MAX_LOCUS_SIN: f64 = 0.99;
 
 /// Per-call constants of a nodal pass over one wheel.
 struct Pass {

@@ -10,8 +10,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-use crate::contact::RigidContact;
 use crate::error::{Error, Result, TableError};
+use crate::search::point::RigidContact;
 use crate::units::Side;
 
 use super::{ContactTable, JumpEdges, NodeRecord, TableMeta};

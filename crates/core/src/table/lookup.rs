@@ -6,8 +6,8 @@
 //! $y_i \le y < y_{i+1}$, the last cell at the upper end — so the result never depends on the
 //! cache. Nothing here allocates.
 
-use crate::contact::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::error::{ParamError, Result, TableError};
+use crate::search::point::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::units::Side;
 
 use super::{

@@ -70,8 +70,8 @@ pub use verify::{VERIFY_ANGLE_TOL, VERIFY_LENGTH_TOL};
 
 use std::fmt;
 
-use crate::contact::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::error::{Error, ParamError, Result, TableError};
+use crate::search::point::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::units::Side;
 use lookup::Axis;
 

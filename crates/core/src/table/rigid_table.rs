@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use crate::error::{Result, ensure_param};
 use crate::geometry::ContactGeometry;
-use crate::rigid::{RigidParams, RigidSolver};
+use crate::search::rigid::{RigidParams, RigidSolver};
 
 use super::{ContactTable, GenerateParams, TableMeta};
 

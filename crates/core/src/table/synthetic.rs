@@ -18,8 +18,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::contact::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::error::Result;
+use crate::search::point::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::units::Side;
 
 use super::{ContactTable, GenerateParams, TableMeta};

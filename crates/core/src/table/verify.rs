@@ -18,7 +18,7 @@ use std::sync::Arc;
 
 use crate::error::{Result, TableError};
 use crate::geometry::ContactGeometry;
-use crate::rigid::{RigidParams, RigidSolver};
+use crate::search::rigid::{RigidParams, RigidSolver};
 use crate::units::Side;
 
 use super::{ContactTable, PointField, PointRecord, model_json};

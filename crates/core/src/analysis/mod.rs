@@ -4,7 +4,7 @@
 //! EN 15302.
 //!
 //! # Geometry curves
-//! [`geometry_curves`] runs the rigid (Eq. 8) solver of [`crate::rigid`] at every lateral shift
+//! [`geometry_curves`] runs the rigid (Eq. 8) solver of [`crate::search::rigid`] at every lateral shift
 //! $y_i$ (at a fixed yaw ψ) and collects, per wheel, the contact point and the second-point
 //! candidate in a struct of `Vec`s ([`GeometryCurves`]). The rolling radius difference is
 //! $\Delta r(y) = r_\text{left}(y) - r_\text{right}(y)$ (positive for a shift to the left on
@@ -61,10 +61,10 @@
 
 use std::sync::Arc;
 
-use crate::contact::RigidContact;
 use crate::error::{ParamError, ProfileError, Result, ensure_param};
 use crate::geometry::ContactGeometry;
-use crate::rigid::{RigidParams, RigidSolver};
+use crate::search::point::RigidContact;
+use crate::search::rigid::{RigidParams, RigidSolver};
 use crate::units::Side;
 
 /// Rigid-contact geometry functions of one wheelset on one track over a list of lateral shifts

@@ -40,291 +40,34 @@
 //!   contact starts at about 7-10 mm; at 0.1 m a wheel of standard gauge is off its rail head),
 //! - vertical position $|z| \le$ [`MAX_VERTICAL`] = 0.1 m from the rest position (a flange is
 //!   25-30 mm high),
-//! - roll $|\phi| <$ [`MAX_ROLL`] = 0.5 rad and yaw $|\psi| <$ [`MAX_YAW`] = 0.5 rad (the
-//!   nodal search's small-angle series hold to 1e-7 up to 0.5 rad; a running wheelset stays
-//!   below 0.05 rad),
+//! - roll $|\phi| <$ [`MAX_ROLL`] = 0.5 rad and yaw $|\psi| <$ [`MAX_YAW`] = 0.5 rad, ten times
+//!   what a running wheelset reaches (below 0.05 rad); the searches are tested to 0.045 rad of
+//!   yaw on the flange (`crates/core/tests/search_s1002.rs`) and beyond that are checked only
+//!   for finite results,
 //! - longitudinal position $|x| \le$ [`MAX_TRACK_X`] = 1e7 m (so that a track coordinate
 //!   keeps a resolution finer than 1e-8 m).
 //!
 //! Outside these limits the searches return a [`ParamError`] naming the coordinate and its
 //! range instead of a meaningless result.
 
+mod frame;
+mod track;
+mod wheelset;
+
+pub use frame::{
+    MAX_LATERAL_SHIFT, MAX_ROLL, MAX_TRACK_X, MAX_VERTICAL, MAX_YAW, WheelsetFrame, WheelsetPose,
+};
+pub use track::{RailOffset, Track};
+pub use wheelset::Wheelset;
+
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::error::{ParamError, ProfileError, ensure_param, ensure_positive};
-use crate::profile::{CubicSpline, RailProfile, SplinePoint, WheelProfile};
+use crate::error::{ParamError, ensure_param};
+use crate::profile::{RailProfile, SplinePoint, WheelProfile};
 use crate::units::Side;
 
-/// A rigid wheelset: a wheel profile and a nominal radius per side, and the flange back
-/// spacing.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Wheelset {
-    /// Wheel profiles, index 0 right, 1 left (they may differ, e.g. one worn wheel).
-    pub wheels: [WheelProfile; 2],
-    /// Nominal rolling radius $r_0$ of each wheel at its taping line \[m\], e.g. 0.46 m.
-    pub nominal_radius: [f64; 2],
-    /// Distance between the flange back faces \[m\], e.g. 1.360 m.
-    pub flange_back_spacing: f64,
-}
-
-impl Wheelset {
-    /// A wheelset with the same profile and nominal radius on both wheels.
-    pub fn new(
-        wheel: WheelProfile,
-        nominal_radius: f64,
-        flange_back_spacing: f64,
-    ) -> Result<Self, ParamError> {
-        Self::with_wheels(
-            [wheel.clone(), wheel],
-            [nominal_radius, nominal_radius],
-            flange_back_spacing,
-        )
-    }
-
-    /// A wheelset with its own profile and radius per wheel (index 0 right, 1 left).
-    pub fn with_wheels(
-        wheels: [WheelProfile; 2],
-        nominal_radius: [f64; 2],
-        flange_back_spacing: f64,
-    ) -> Result<Self, ParamError> {
-        for (r, w) in nominal_radius.iter().zip(&wheels) {
-            ensure_positive("nominal_radius", *r)?;
-            // the radius must stay positive over the whole profile
-            let fmin = w.curve.f().iter().copied().fold(f64::INFINITY, f64::min);
-            ensure_param(
-                r + fmin > 0.0,
-                "nominal_radius",
-                *r,
-                "larger than the deepest point of the wheel profile below the taping line",
-            )?;
-        }
-        ensure_positive("flange_back_spacing", flange_back_spacing)?;
-        ensure_param(
-            flange_back_spacing < 3.0,
-            "flange_back_spacing",
-            flange_back_spacing,
-            "a length in (0, 3) m (e.g. 1.360 m)",
-        )?;
-        Ok(Self {
-            wheels,
-            nominal_radius,
-            flange_back_spacing,
-        })
-    }
-
-    /// Lateral distance $d_k$ of wheel `side`'s taping line (profile `s = 0`) from the wheelset
-    /// centre \[m\]: half the flange back spacing plus the flange-back-to-taping-line distance.
-    #[inline]
-    pub fn taping_line_offset(&self, side: Side) -> f64 {
-        0.5 * self.flange_back_spacing - self.wheels[side.index()].flange_back
-    }
-}
-
-/// A smooth offset of one rail along the track, e.g. to start a wheel on its flange top.
-///
-/// Each offset is a cubic spline over the track coordinate `x` \[m\]; outside the spline's range it
-/// stays at the end value (explicit constant extrapolation), so a ramp given over [x0, x1]
-/// holds its end values before and after.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct RailOffset {
-    /// Lateral offset Δy(x) \[m\] (+ to the left, in track Y).
-    pub lateral: Option<CubicSpline>,
-    /// Vertical offset Δz(x) \[m\] (+ up).
-    pub vertical: Option<CubicSpline>,
-}
-
-/// Value, first and second derivative of an offset spline with constant extrapolation.
-#[inline]
-fn offset_eval(spline: &Option<CubicSpline>, x: f64) -> [f64; 3] {
-    match spline {
-        None => [0.0; 3],
-        Some(sp) => {
-            let (lo, hi) = sp.range();
-            if x <= lo {
-                [sp.values()[0], 0.0, 0.0]
-            } else if x >= hi {
-                [sp.values()[sp.values().len() - 1], 0.0, 0.0]
-            } else {
-                let p = sp.eval_unchecked(x, &mut 0);
-                [p.value, p.slope, p.second]
-            }
-        }
-    }
-}
-
-impl RailOffset {
-    /// Whether the rail has no offset.
-    pub fn is_zero(&self) -> bool {
-        self.lateral.is_none() && self.vertical.is_none()
-    }
-
-    /// (Δy, Δy', Δy'') and (Δz, Δz', Δz'') at track coordinate `x`.
-    #[inline]
-    pub fn eval(&self, x: f64) -> ([f64; 3], [f64; 3]) {
-        (
-            offset_eval(&self.lateral, x),
-            offset_eval(&self.vertical, x),
-        )
-    }
-}
-
-/// A straight track: a rail profile per side, gauge, cant and optional rail offsets.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Track {
-    /// Rail profiles, index 0 right, 1 left.
-    pub rails: [RailProfile; 2],
-    /// Track gauge between the gauge points \[m\], e.g. 1.435 m.
-    pub gauge: f64,
-    /// Rail cant (inclination toward the track centre) as tan of the angle [-], e.g. 1/40.
-    pub cant: f64,
-    /// Depth of the gauge points below the top of the canted rail \[m\] (default 0.014 m).
-    pub gauge_depth: f64,
-    /// Offsets of each rail along the track (default none).
-    pub offsets: [RailOffset; 2],
-}
-
-impl Track {
-    /// A track with the same rail profile on both sides and the default 14 mm gauge depth.
-    pub fn new(rail: RailProfile, gauge: f64, cant: f64) -> Result<Self, ParamError> {
-        Self::with_rails([rail.clone(), rail], gauge, cant)
-    }
-
-    /// A track with its own rail profile per side (index 0 right, 1 left).
-    pub fn with_rails(rails: [RailProfile; 2], gauge: f64, cant: f64) -> Result<Self, ParamError> {
-        ensure_param(
-            gauge.is_finite() && gauge > 0.3 && gauge < 3.0,
-            "gauge",
-            gauge,
-            "a length in (0.3, 3) m (e.g. 1.435 m)",
-        )?;
-        ensure_param(
-            cant.is_finite() && cant.abs() <= 0.2,
-            "cant",
-            cant,
-            "an inclination tan(angle) in [-0.2, 0.2] (e.g. 1/40 = 0.025)",
-        )?;
-        Ok(Self {
-            rails,
-            gauge,
-            cant,
-            gauge_depth: 0.014,
-            offsets: Default::default(),
-        })
-    }
-
-    /// Sets the gauge-point depth below the top of rail \[m\].
-    pub fn with_gauge_depth(mut self, depth: f64) -> Result<Self, ParamError> {
-        ensure_param(
-            depth.is_finite() && depth > 0.0 && depth < 0.05,
-            "gauge_depth",
-            depth,
-            "a depth in (0, 0.05) m (e.g. 0.014 m)",
-        )?;
-        self.gauge_depth = depth;
-        Ok(self)
-    }
-
-    /// Sets the offsets of one rail along the track.
-    pub fn with_offset(mut self, side: Side, offset: RailOffset) -> Self {
-        self.offsets[side.index()] = offset;
-        self
-    }
-}
-
-/// Lateral coordinate toward the field side, and height, of a canted rail profile point,
-/// relative to the rail profile origin: $(s\cos\alpha - z\sin\alpha,\ s\sin\alpha + z\cos\alpha)$.
-#[inline]
-fn canted(s: f64, z: f64, sin_a: f64, cos_a: f64) -> (f64, f64) {
-    (s * cos_a - z * sin_a, s * sin_a + z * cos_a)
-}
-
-/// Gauge point of a canted rail: (field-side lateral coordinate u of the gauge point relative to
-/// the profile origin, height of the top of the canted rail). The gauge point is the innermost
-/// (smallest u) point of the head at `depth` below the top.
-fn gauge_point(
-    rail: &RailProfile,
-    sin_a: f64,
-    cos_a: f64,
-    depth: f64,
-) -> Result<(f64, f64), ProfileError> {
-    let sp = &rail.curve.spline;
-    let (lo, hi) = sp.range();
-    let n = 4000;
-    let mut hint = 0;
-    let sample = |i: usize, hint: &mut usize| {
-        let s = lo + (hi - lo) * i as f64 / n as f64;
-        let z = sp.eval_unchecked(s, hint).value;
-        canted(s, z, sin_a, cos_a)
-    };
-    // top of the canted rail: maximum height, refined by golden-section around the best sample
-    let (mut i_top, mut h_top) = (0, f64::NEG_INFINITY);
-    for i in 0..=n {
-        let (_, h) = sample(i, &mut hint);
-        if h > h_top {
-            h_top = h;
-            i_top = i;
-        }
-    }
-    let step = (hi - lo) / n as f64;
-    let height = |s: f64| {
-        let z = sp.eval_unchecked(s, &mut 0).value;
-        canted(s, z, sin_a, cos_a).1
-    };
-    let (mut a, mut b) = (
-        (lo + step * i_top as f64 - step).max(lo),
-        (lo + step * i_top as f64 + step).min(hi),
-    );
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    for _ in 0..80 {
-        let c = b - g * (b - a);
-        let d = a + g * (b - a);
-        if height(c) > height(d) {
-            b = d;
-        } else {
-            a = c;
-        }
-    }
-    let top = height(0.5 * (a + b));
-    let target = top - depth;
-    // walk from the gauge-side end toward the top; the first crossing of the target height
-    // is the innermost point at that depth
-    let mut s_prev = lo;
-    let h_lo = height(lo);
-    if h_lo >= target {
-        return Err(ProfileError::Geometry(format!(
-            "rail profile {:?} does not reach {:.1} mm below its top on the gauge side \
-             (its gauge-side end is only {:.2} mm below): extend the profile",
-            rail.name(),
-            depth * 1e3,
-            (top - h_lo) * 1e3
-        )));
-    }
-    for i in 1..=n {
-        let s = lo + (hi - lo) * i as f64 / n as f64;
-        let h = height(s);
-        if h >= target {
-            // bisection on the bracket [s_prev, s]
-            let (mut a, mut b) = (s_prev, s);
-            for _ in 0..100 {
-                let m = 0.5 * (a + b);
-                if height(m) >= target {
-                    b = m;
-                } else {
-                    a = m;
-                }
-            }
-            let s_g = 0.5 * (a + b);
-            let z_g = sp.eval_unchecked(s_g, &mut 0).value;
-            return Ok((canted(s_g, z_g, sin_a, cos_a).0, top));
-        }
-        s_prev = s;
-    }
-    Err(ProfileError::Geometry(format!(
-        "no gauge point found on rail profile {:?}",
-        rail.name()
-    )))
-}
+use track::{canted, gauge_point};
 
 /// A wheelset on a track with the derived constants every contact computation needs.
 ///
@@ -348,9 +91,22 @@ pub struct ContactGeometry {
 }
 
 impl ContactGeometry {
-    /// Pairs a wheelset with a track: finds the gauge points, places the rails, and solves the
-    /// rigid contact at y = 0, ψ = 0 for the rest height (so that `z = 0` there).
-    pub fn new(wheelset: Wheelset, track: Track) -> Result<Self, crate::Error> {
+    /// Pairs a wheelset with a track at a given rest height: finds the gauge points and places
+    /// the rails; `rest_height` \[m\] is the height of the wheelset centre above the track
+    /// plane in the centred rest position (finite, in (0, 10] m). Pure placement, no contact
+    /// solve: [`ContactGeometry::new`] (in [`crate::search::rigid`]) finds the rest height with
+    /// the rigid contact solver and is what most callers want.
+    pub fn placed(
+        wheelset: Wheelset,
+        track: Track,
+        rest_height: f64,
+    ) -> Result<Self, crate::Error> {
+        ensure_param(
+            rest_height.is_finite() && rest_height > 0.0 && rest_height <= 10.0,
+            "rest_height",
+            rest_height,
+            "a height in (0, 10] m",
+        )?;
         let alpha = track.cant.atan();
         let (sin_a, cos_a) = alpha.sin_cos();
         let mut rail_offset = [0.0; 2];
@@ -365,9 +121,7 @@ impl ContactGeometry {
             wheelset.taping_line_offset(Side::Right),
             wheelset.taping_line_offset(Side::Left),
         ];
-        // first guess of the rest height: nominal radius above the top of rail
-        let rest_height = 0.5 * (wheelset.nominal_radius[0] + wheelset.nominal_radius[1]);
-        let mut geom = Self {
+        Ok(Self {
             wheelset,
             track,
             rail_offset,
@@ -375,9 +129,7 @@ impl ContactGeometry {
             rail_top,
             cant_sin_cos: (sin_a, cos_a),
             rest_height,
-        };
-        geom.rest_height = crate::rigid::rest_height(&geom)?;
-        Ok(geom)
+        })
     }
 
     /// sin α and cos α of the cant angle α.
@@ -495,70 +247,6 @@ impl ContactGeometry {
     }
 }
 
-/// Largest lateral shift `|y|` of a wheelset pose \[m\] (module docs, "Pose limits").
-pub const MAX_LATERAL_SHIFT: f64 = 0.1;
-/// Largest vertical position `|z|` of a wheelset pose from the rest position \[m\].
-pub const MAX_VERTICAL: f64 = 0.1;
-/// Roll angles must satisfy `|roll| < MAX_ROLL` \[rad\].
-pub const MAX_ROLL: f64 = 0.5;
-/// Yaw angles must satisfy `|yaw| < MAX_YAW` \[rad\].
-pub const MAX_YAW: f64 = 0.5;
-/// Largest longitudinal position `|x|` along the track \[m\].
-pub const MAX_TRACK_X: f64 = 1e7;
-
-/// A wheelset pose: position of the centre and Euler angles (pitch does not enter the
-/// geometry: the wheels are surfaces of revolution about the axle).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct WheelsetPose {
-    /// Longitudinal position of the centre along the track \[m\].
-    pub x: f64,
-    /// Lateral shift \[m\] (+ left).
-    pub y: f64,
-    /// Vertical position \[m\] (+ up, 0 in the centred rest position).
-    pub z: f64,
-    /// Roll angle φ \[rad\] (+ lifts the left wheel).
-    pub roll: f64,
-    /// Yaw angle ψ \[rad\] (+ turns the front to the left).
-    pub yaw: f64,
-}
-
-impl WheelsetPose {
-    /// Checks every coordinate against the pose limits of the [module docs](self) (finite,
-    /// [`MAX_LATERAL_SHIFT`], [`MAX_VERTICAL`], [`MAX_ROLL`], [`MAX_YAW`], [`MAX_TRACK_X`]).
-    pub fn validate(&self) -> Result<(), ParamError> {
-        ensure_param(
-            self.x.is_finite() && self.x.abs() <= MAX_TRACK_X,
-            "x",
-            self.x,
-            "a track position in [-1e7, 1e7] m",
-        )?;
-        ensure_param(
-            self.y.is_finite() && self.y.abs() <= MAX_LATERAL_SHIFT,
-            "y",
-            self.y,
-            "a lateral shift in [-0.1, 0.1] m from the track centreline",
-        )?;
-        ensure_param(
-            self.z.is_finite() && self.z.abs() <= MAX_VERTICAL,
-            "z",
-            self.z,
-            "a vertical position in [-0.1, 0.1] m from the rest position",
-        )?;
-        ensure_param(
-            self.roll.is_finite() && self.roll.abs() < MAX_ROLL,
-            "roll",
-            self.roll,
-            "a roll angle in (-0.5, 0.5) rad",
-        )?;
-        ensure_param(
-            self.yaw.is_finite() && self.yaw.abs() < MAX_YAW,
-            "yaw",
-            self.yaw,
-            "a yaw angle in (-0.5, 0.5) rad",
-        )
-    }
-}
-
 impl ContactGeometry {
     /// The frame of `pose` after checking it against the pose limits
     /// ([`WheelsetPose::validate`]).
@@ -609,58 +297,6 @@ impl ContactGeometry {
             dev.max(r[(2, 0)].abs()),
             "an orthonormal yaw-then-roll rotation (deviation <= 1e-9)",
         )
-    }
-}
-
-impl WheelsetFrame {
-    /// Yaw angle ψ of the frame \[rad\] (from the rotation's first column).
-    #[inline]
-    pub fn yaw(&self) -> f64 {
-        self.rot[(1, 0)].atan2(self.rot[(0, 0)])
-    }
-
-    /// Roll angle φ of the frame \[rad\] (from the rotation's third row).
-    #[inline]
-    pub fn roll(&self) -> f64 {
-        self.rot[(2, 1)].atan2(self.rot[(2, 2)])
-    }
-}
-
-/// Position and orientation of the wheelset intermediate frame, with the derivatives of the
-/// rotation by roll and yaw (for the rigid-contact Jacobian).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WheelsetFrame {
-    /// Absolute position of the wheelset centre, track frame \[m\].
-    pub center: Vector3<f64>,
-    /// $\mathbf A^{wi} = \mathbf R_z(\psi)\mathbf R_x(\phi)$.
-    pub rot: Matrix3<f64>,
-    /// $\partial \mathbf A^{wi}/\partial\phi$.
-    pub drot_droll: Matrix3<f64>,
-    /// $\partial \mathbf A^{wi}/\partial\psi$.
-    pub drot_dyaw: Matrix3<f64>,
-}
-
-impl WheelsetFrame {
-    /// Frame of `pose`, with the centre at height `rest_height + pose.z`.
-    pub fn new(pose: &WheelsetPose, rest_height: f64) -> Self {
-        let (sp, cp) = pose.roll.sin_cos();
-        let (sy, cy) = pose.yaw.sin_cos();
-        let rz = Matrix3::new(cy, -sy, 0.0, sy, cy, 0.0, 0.0, 0.0, 1.0);
-        let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cp, -sp, 0.0, sp, cp);
-        let drz = Matrix3::new(-sy, -cy, 0.0, cy, -sy, 0.0, 0.0, 0.0, 0.0);
-        let drx = Matrix3::new(0.0, 0.0, 0.0, 0.0, -sp, -cp, 0.0, cp, -sp);
-        Self {
-            center: Vector3::new(pose.x, pose.y, rest_height + pose.z),
-            rot: rz * rx,
-            drot_droll: rz * drx,
-            drot_dyaw: drz * rx,
-        }
-    }
-
-    /// Unit vector of the axle (wheelset Y axis) in the track frame.
-    #[inline]
-    pub fn axle(&self) -> Vector3<f64> {
-        self.rot.column(1).into_owned()
     }
 }
 

@@ -6,7 +6,7 @@
 //! the creepages (creepage = (v_wheel − v_rail)/V, forces oppose it):
 //! $$F_x = -G a b\, C_{11}\,\xi,\qquad F_y = -G a b\,(C_{22}\,\eta + \sqrt{ab}\, C_{23}\,\varphi),$$
 //! $$M_z = -G (ab)^{3/2} (-C_{23}\,\eta + \sqrt{ab}\, C_{33}\,\varphi).$$
-//! This ignores friction: it is valid only while $|F| \ll \mu N$ (see [`crate::fastsim`](mod@crate::fastsim)).
+//! This ignores friction: it is valid only while $|F| \ll \mu N$ (see [`crate::mechanics::creep::fastsim`](mod@crate::mechanics::creep::fastsim)).
 //!
 //! # Coefficients
 //! The numbers are Kalker's Table E.3 (Kalker 1990; from Kalker 1967), as given in
@@ -52,7 +52,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Result, ensure_param};
-use crate::hertz::ensure_poisson;
+use crate::mechanics::hertz::ensure_poisson;
 
 /// Kalker's coefficients C11, C22, C23, C33 [-] at one a/b and ν.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]

@@ -87,9 +87,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::creep::{CreepForces, CreepInput};
+use super::types::{CreepForces, CreepInput};
 use crate::error::{ParamError, Result, ensure_param};
-use crate::kalker::kalker_coefficients;
+use crate::mechanics::kalker::kalker_coefficients;
 
 /// Largest grid dimension accepted (per direction).
 pub const MAX_GRID: usize = 1000;

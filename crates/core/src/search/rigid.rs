@@ -22,9 +22,9 @@ use std::sync::Arc;
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
-use crate::contact::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::error::{ContactError, ParamError, ensure_param};
-use crate::geometry::{ContactGeometry, WheelsetFrame, WheelsetPose};
+use crate::geometry::{ContactGeometry, Track, Wheelset, WheelsetFrame, WheelsetPose};
+use crate::search::point::{ContactPoint, RigidContact, RigidWheelContact};
 use crate::search::{ContactSearch, SearchParams, WheelContacts};
 use crate::units::Side;
 
@@ -461,6 +461,20 @@ impl ContactPoint {
             curvature_rail: 0.0,
             penetration: 0.0,
         }
+    }
+}
+
+impl ContactGeometry {
+    /// Pairs a wheelset with a track: finds the gauge points, places the rails
+    /// ([`ContactGeometry::placed`]), and solves the rigid contact at y = 0, ψ = 0 for the rest
+    /// height (so that `z = 0` there). Defined here, not in [`crate::geometry`], so that the
+    /// geometry does not depend on the search.
+    pub fn new(wheelset: Wheelset, track: Track) -> Result<Self, crate::Error> {
+        // first guess of the rest height: nominal radius above the top of rail
+        let nominal = 0.5 * (wheelset.nominal_radius[0] + wheelset.nominal_radius[1]);
+        let mut geom = ContactGeometry::placed(wheelset, track, nominal)?;
+        geom.rest_height = rest_height(&geom)?;
+        Ok(geom)
     }
 }
 

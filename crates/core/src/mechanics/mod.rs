@@ -1,0 +1,9 @@
+//! Contact mechanics at one patch, after the geometry has found the point: the Hertz ellipse
+//! from the local curvatures ([`hertz`]), Kalker's creep coefficients ([`kalker`]), the normal
+//! force law with its damping ([`normal_force`]) and the creep-force models ([`creep`]:
+//! FASTSIM, Kalker's linear theory).
+
+pub mod creep;
+pub mod hertz;
+pub mod kalker;
+pub mod normal_force;

@@ -39,13 +39,30 @@ mod tests {
     /// line above (so a panic reaches Python as InternalError): a new block without it fails.
     #[test]
     fn every_entry_point_is_guarded() {
-        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/src");
-        let mut missing = Vec::new();
-        for entry in std::fs::read_dir(dir).expect("src dir") {
-            let path = entry.expect("entry").path();
-            if path.extension().is_none_or(|e| e != "rs") {
-                continue;
+        // every .rs file under src/, subfolders included
+        let mut files = Vec::new();
+        let mut dirs = vec![std::path::PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/src"
+        ))];
+        while let Some(dir) = dirs.pop() {
+            for entry in std::fs::read_dir(&dir).expect("src dir") {
+                let path = entry.expect("entry").path();
+                if path.is_dir() {
+                    dirs.push(path);
+                } else if path.extension().is_some_and(|e| e == "rs") {
+                    files.push(path);
+                }
             }
+        }
+        // the geometry classes live in a folder: the walk must reach them
+        assert!(
+            files
+                .iter()
+                .any(|p| p.ends_with("geometry/contact_geometry.rs"))
+        );
+        let mut missing = Vec::new();
+        for path in files {
             let text = std::fs::read_to_string(&path).expect("read");
             let lines: Vec<&str> = text.lines().collect();
             for (i, l) in lines.iter().enumerate() {

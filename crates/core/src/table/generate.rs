@@ -21,11 +21,11 @@ use super::{ContactTable, JumpEdges, NodeRecord, TableMeta};
 #[derive(Clone, Debug, PartialEq)]
 pub struct GenerateParams {
     /// Change of the primary `s_wheel` across a cell edge above which the edge may be a
-    /// contact-point jump \[m\] (default: `1e-3`, 1 mm); see the [table docs](super).
+    /// contact-point jump \[m\] (default: `1e-3`, 1 mm); see the [jump rules](super::jump).
     pub jump_threshold: f64,
     /// Bisection steps with the solver on an edge whose primary `s_wheel` changes by more
     /// than `jump_threshold` without second-point evidence of a branch switch (rule 3 of the
-    /// [table docs](super)); 0 keeps the data rules only (default: `6`, at most
+    /// [jump rules](super::jump)); 0 keeps the data rules only (default: `6`, at most
     /// `MAX_REFINE_STEPS` = 60).
     pub refine_steps: u32,
     /// Show a progress bar on stderr (default: `false`). Needs the crate feature `progress`;
@@ -132,7 +132,7 @@ impl Progress {
 impl ContactTable {
     /// Builds a table by calling `solve(y, yaw)` at every node of the grid `y_axis` x
     /// `yaw_axis`, in parallel (rayon), then marks the jump cells (see the
-    /// [table docs](super)).
+    /// [jump rules](super::jump)).
     ///
     /// `y_axis` \[m\] needs at least 2 values, `yaw_axis` \[rad\] at least 1 (a single yaw gives
     /// a table interpolated in `y` only); both strictly increasing and finite, not
@@ -261,7 +261,7 @@ impl ContactTable {
     }
 }
 
-/// Rule 3 of the table docs: bisects with the solver every edge whose primary `s_wheel`
+/// Rule 3 of the jump rules: bisects with the solver every edge whose primary `s_wheel`
 /// changes by more than the threshold without second-point evidence, and marks those where
 /// the change stays concentrated (a discontinuity).
 fn refine_jumps<S, I, F>(

@@ -30,7 +30,7 @@
 //! increasing finite axes, NaN-free data (+inf only in `second_gap` where `has_second` is 0),
 //! `has_second` in {0, 1}, unit normals, rolling radii > 0 and contact angles inside
 //! (-90, 90) deg, at most [`MAX_TABLE_NODES`](super::MAX_TABLE_NODES) nodes, and the `jump` datasets: consistent between neighbouring cells,
-//! including every jump edge the node data shows (rules 1-2 of the [table docs](super)), and
+//! including every jump edge the node data shows (rules 1-2 of the [jump rules](super::jump)), and
 //! marking only edges whose `s_wheel` step exceeds the stored `jump_threshold`. Any failure is a
 //! [`TableError::File`] naming the file and the dataset.
 

@@ -49,7 +49,7 @@ pub struct TableLookup {
     /// with penetration 0, second points with penetration `-gap`.
     pub contact: RigidContact,
     /// Per side (0 right, 1 left): the query fell in a jump cell on that side, so that
-    /// side's point was taken from one branch (see the [module docs](super)); a hybrid
+    /// side's point was taken from one branch (see the [jump rules](super::jump)); a hybrid
     /// search should switch to the on-line search there.
     pub jump: [bool; 2],
     /// The query was outside the table and was clamped to its edge

@@ -55,7 +55,7 @@ use crate::search::rigid::{RigidParams, RigidSolver};
 use super::check_shifts;
 use super::curves::GeometryCurves;
 
-/// Parameters of [`equivalent_conicity`].
+/// Parameters of [`equivalent_conicities`] ([`equivalent_conicity`] and [`equivalent_conicity_from_delta_r`] use the defaults).
 #[non_exhaustive]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ConicityParams {

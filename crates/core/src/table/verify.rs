@@ -38,7 +38,7 @@ pub const VERIFY_LENGTH_TOL: f64 = 1e-6;
 pub const VERIFY_ANGLE_TOL: f64 = 1e-5;
 
 impl ContactTable {
-    /// Checks the table against `geom` (see the module docs of `wheelrail_core::table::verify`): the stored model,
+    /// Checks the table against `geom` (the checks and their tolerances are listed in `crates/core/src/table/verify.rs`): the stored model,
     /// every point on the profiles, five nodes recomputed with the default rigid solver.
     ///
     /// Errors: [`TableError::Mismatch`] naming the first disagreement (the node, the

@@ -335,37 +335,14 @@ impl NodalSearch {
     fn fill(&mut self, geom: &ContactGeometry, side: Side, frame: &WheelsetFrame) {
         let pass = Pass::new(geom, side, frame);
         let k = side.index();
-        let a = &pass.rot;
         let nodes = &self.wheel[k];
         let rail = &self.rail[k];
         let gap = &mut self.gap[k];
-        let (cy, cz) = (pass.center[1], pass.center[2]);
-        if pass.yawed {
-            // the point b + r (sin θ A e_X - cos θ A e_Z), b = c + l A e_Y, summed in the order
-            // of `Circle::gap_at` (so that `node_gap` reproduces these values); X is not needed
-            for (i, g) in gap.iter_mut().enumerate() {
-                let l = pass.sigma * (pass.wheel_offset + nodes.s[i]);
-                let r = nodes.radius[i];
-                let (st, ct) = pass.locus(pass.sigma * nodes.slope[i]);
-                let y = (cy + l * a[1][1]) + r * (st * a[0][1] - ct * a[2][1]);
-                let z = (cz + l * a[1][2]) + r * (st * a[0][2] - ct * a[2][2]);
-                let u = pass.sigma * (y - pass.offsets.0) - pass.rail_offset;
-                *g = rail
-                    .at(u)
-                    .map_or(f64::INFINITY, |(h, _)| z - (h + pass.offsets.1));
-            }
-        } else {
-            // θ = 0: the point c + l A e_Y - r A e_Z
-            for (i, g) in gap.iter_mut().enumerate() {
-                let l = pass.sigma * (pass.wheel_offset + nodes.s[i]);
-                let r = nodes.radius[i];
-                let y = cy + l * a[1][1] - r * a[2][1];
-                let z = cz + l * a[1][2] - r * a[2][2];
-                let u = pass.sigma * (y - pass.offsets.0) - pass.rail_offset;
-                *g = rail
-                    .at(u)
-                    .map_or(f64::INFINITY, |(h, _)| z - (h + pass.offsets.1));
-            }
+        for (i, g) in gap.iter_mut().enumerate() {
+            let (st, ct) = locus_point(nodes, &pass, i);
+            *g = Circle::new(nodes, &pass, i)
+                .gap_at(rail, &pass, st, ct)
+                .map_or(f64::INFINITY, |v| v.0);
         }
     }
 
@@ -444,7 +421,7 @@ impl NodalSearch {
     }
 }
 
-/// Yaw-corrected vertical separation of one node (see [`NodalSearch::node_gap`]).
+/// Vertical separation of one node at its contact-locus point (see [`NodalSearch::node_gap`]).
 #[inline]
 fn node_gap(
     nodes: &WheelNodes,
@@ -452,14 +429,19 @@ fn node_gap(
     pass: &Pass,
     i: usize,
 ) -> Option<(f64, f64, f64, f64)> {
-    let circle = Circle::new(nodes, pass, i);
-    let (st, ct) = if pass.yawed {
+    let (st, ct) = locus_point(nodes, pass, i);
+    let (gap, x, u) = Circle::new(nodes, pass, i).gap_at(rail, pass, st, ct)?;
+    Some((gap, st.atan2(ct), x, u))
+}
+
+/// (sin θ, cos θ) of the contact-locus point of node `i` (module docs): θ = 0 without yaw.
+#[inline]
+fn locus_point(nodes: &WheelNodes, pass: &Pass, i: usize) -> (f64, f64) {
+    if pass.yawed {
         pass.locus(pass.sigma * nodes.slope[i])
     } else {
         (0.0, 1.0)
-    };
-    let (gap, x, u) = circle.gap_at(rail, pass, st, ct)?;
-    Some((gap, st.atan2(ct), x, u))
+    }
 }
 
 /// The circle of wheel node i: the point at angle θ is b + r (sin θ A e_X - cos θ A e_Z).

@@ -24,7 +24,7 @@
 //! detection plus Newton on every candidate), on the tread states (one point) and at the
 //! S1002/UIC60 jump from the tread to the flange root (y = 5.0 mm, yaw 0, pressed 30 µm: tread
 //! at 7 deg and flange root at 17 deg both in contact, two points).
-//! `contact_eval/{online,offline,hybrid}/{tread,flange}`: `ContactModel::evaluate` for one
+//! `contact_eval/{online,offline,hybrid}/{tread,flange}`: `WheelsetContact::evaluate` for one
 //! wheelset (both wheels: search or table, normal forces, creepages, FASTSIM creep forces),
 //! the three modes sharing one table; `tread` on the Manchester tread states (hybrid stays on
 //! the table there), `flange` on the flange-climb scenario's states in the first flange
@@ -42,6 +42,7 @@
 //! drifts by 0.1 µm per iteration.
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
+use wheelrail_core::contact::{ContactForces, WheelsetContact};
 use wheelrail_core::search::newton::contact_point_at;
 use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::search::{ContactSearch, NewtonParams, SurfaceParams, newton_contact};
@@ -50,8 +51,7 @@ use wheelrail_core::{
     fastsim_into, hertz,
 };
 use wheelrail_sim::ContactMode;
-use wheelrail_sim::contact_model::{ContactModel, ContactState};
-use wheelrail_sim::model::{Loads, State};
+use wheelrail_sim::model::{self, State};
 
 fn spline_eval(c: &mut Criterion) {
     let s: Vec<f64> = (0..400).map(|i| -0.07 + i as f64 * 0.13 / 399.0).collect();
@@ -435,19 +435,20 @@ fn flange_fixture() -> &'static Fixture {
         let cfg = wheelrail_sim::scenario::flange_climb().unwrap();
         let geom = wheelrail_sim::geometry(&cfg).unwrap();
         let table = wheelrail_benches::table(&cfg);
-        let mut online = ContactModel::new(
+        let mut online = WheelsetContact::new(
             ContactMode::Online,
             geom.clone(),
             Some(table.clone()),
             &cfg.contact,
         )
         .unwrap();
-        let mut st = ContactState::default();
+        let mut st = ContactForces::default();
         let mut states = Vec::new();
         for q in wheelrail_benches::run_states(&cfg, 0.09, 0.2) {
-            let f = geom.frame(&wheelrail_sim::model::pose(&q));
-            let mut loads = Loads::default();
-            online.evaluate(0.0, &q, &f, &mut st, &mut loads).unwrap();
+            let f = geom.frame(&model::pose(&q));
+            online
+                .evaluate(&model::pose(&q), &model::velocity(&q), &mut st)
+                .unwrap();
             let on_flange = st.wheels[1]
                 .iter()
                 .any(|p| p.point.contact_angle > 30f64.to_radians() && p.normal_force > 0.0);
@@ -495,14 +496,15 @@ fn contact_eval(c: &mut Criterion) {
     for (case, cfg, geom, table, states) in cases {
         for mode in ContactMode::ALL {
             let mut model =
-                ContactModel::new(mode, (*geom).clone(), Some((*table).clone()), &cfg.contact)
+                WheelsetContact::new(mode, (*geom).clone(), Some((*table).clone()), &cfg.contact)
                     .unwrap();
-            let mut st = ContactState::default();
+            let mut st = ContactForces::default();
             // warm the model (previous points) and check which search the mode uses here
             let mut online_wheels = 0;
-            for (q, f) in states.iter() {
-                let mut loads = Loads::default();
-                model.evaluate(0.0, q, f, &mut st, &mut loads).unwrap();
+            for (q, _) in states.iter() {
+                model
+                    .evaluate(&model::pose(q), &model::velocity(q), &mut st)
+                    .unwrap();
                 online_wheels += st.online.iter().filter(|o| **o).count();
             }
             eprintln!(
@@ -519,12 +521,12 @@ fn contact_eval(c: &mut Criterion) {
             let mut walk = wheelrail_benches::PingPong::new(states);
             g.bench_function(format!("{}/{case}", mode.name()), |b| {
                 b.iter(|| {
-                    let (q, f) = walk.next();
-                    let mut loads = Loads::default();
+                    let (q, _) = walk.next();
+                    let q = black_box(q);
                     model
-                        .evaluate(0.0, black_box(q), f, &mut st, &mut loads)
+                        .evaluate(&model::pose(q), &model::velocity(q), &mut st)
                         .unwrap();
-                    black_box(loads.force.z)
+                    black_box(st.force[2])
                 })
             });
         }
@@ -534,7 +536,7 @@ fn contact_eval(c: &mut Criterion) {
 
 /// The geometry part of `contact_eval/{online,hybrid}/tread` alone, without the normal and
 /// creep forces: the full on-line search of both wheels against the table lookup and Eq. 6 at
-/// the table's point(s) (what the hybrid mode does on the tread, as `ContactModel` does it).
+/// the table's point(s) (what the hybrid mode does on the tread, as `WheelsetContact` does it).
 fn contact_geometry(c: &mut Criterion) {
     let fx = tread_fixture();
     let mut g = c.benchmark_group("contact_geometry");

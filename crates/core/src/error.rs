@@ -2,7 +2,7 @@
 //!
 //! Every fallible function returns [`Result`], whose error is the umbrella [`Error`]; the
 //! module errors ([`ParamError`], [`ProfileError`], [`FileFormatError`], [`ContactError`],
-//! [`TableError`]) carry the offending value and the valid range so that a message alone tells
+//! [`TableError`], [`NameError`], [`ElementError`]) carry the offending value and the valid range so that a message alone tells
 //! the user what to change. "No contact" is not an error: searches return an empty list or
 //! `None` for it.
 
@@ -75,6 +75,29 @@ pub fn ensure_non_negative(name: &'static str, value: f64) -> Result<(), ParamEr
 #[inline]
 pub fn ensure_finite(name: &'static str, value: f64) -> Result<(), ParamError> {
     ensure_param(value.is_finite(), name, value, "a finite value")
+}
+
+/// A string option whose value is not one of its names (a mode, a model, a unit, ...).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("unknown {option} {value:?}; valid values: {valid}")]
+pub struct NameError {
+    /// The option, e.g. `"contact mode"` or `"switching"`.
+    pub option: &'static str,
+    /// The value received.
+    pub value: String,
+    /// The valid names, quoted and comma-separated.
+    pub valid: &'static str,
+}
+
+impl NameError {
+    /// Builds the error.
+    pub fn new(option: &'static str, value: &str, valid: &'static str) -> Self {
+        Self {
+            option,
+            value: value.to_string(),
+            valid,
+        }
+    }
 }
 
 /// A profile that cannot be built or evaluated.
@@ -280,6 +303,45 @@ pub enum TableError {
     File(#[from] FileFormatError),
 }
 
+/// A contact element ([`WheelsetContact`](crate::contact::WheelsetContact)) that cannot be
+/// built or evaluated. The element is left as it was before the failing call.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ElementError {
+    /// A mode that reads the contact table, built without one.
+    #[error("the {mode} mode needs a contact table; pass one made for this wheelset and track")]
+    NeedsTable {
+        /// The mode's name.
+        mode: &'static str,
+    },
+    /// The wheelset left the contact table's axes with `ContactParams::table_exit = "error"`.
+    #[error(
+        "the wheelset (y = {y} m, yaw = {yaw} rad) is outside the contact table \
+         (y in [{y_min}, {y_max}] m, yaw in [{yaw_min}, {yaw_max}] rad)"
+    )]
+    OutsideTable {
+        /// Lateral shift \[m\].
+        y: f64,
+        /// Yaw angle \[rad\].
+        yaw: f64,
+        /// The table's lowest lateral shift \[m\].
+        y_min: f64,
+        /// The table's highest lateral shift \[m\].
+        y_max: f64,
+        /// The table's lowest yaw \[rad\].
+        yaw_min: f64,
+        /// The table's highest yaw \[rad\].
+        yaw_max: f64,
+    },
+    /// The search or the patch mechanics failed on one wheel.
+    #[error("contact failed on the {side} wheel: {source}")]
+    Wheel {
+        /// `"right"` or `"left"`.
+        side: &'static str,
+        /// The failure.
+        source: ContactError,
+    },
+}
+
 /// Umbrella error of this crate.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
@@ -298,6 +360,12 @@ pub enum Error {
     /// A contact table problem.
     #[error(transparent)]
     Table(#[from] TableError),
+    /// An unknown name for a string option.
+    #[error(transparent)]
+    Name(#[from] NameError),
+    /// A contact element failure.
+    #[error(transparent)]
+    Element(#[from] ElementError),
     /// The computation was stopped through its [`CancelFlag`](crate::CancelFlag).
     #[error("interrupted: {0}")]
     Interrupted(&'static str),

@@ -15,13 +15,15 @@
 //!
 //! mechanics   one patch: Hertz ellipse, Kalker coefficients, normal force law, creep models
 //!             (FASTSIM, linear); independent of the geometry
+//!    |
+//! contact     the element: pose and velocities in, wheel/rail forces out, per wheel from the
+//!             search or the table (hybrid switch); WheelsetContact (uses all of the above)
 //!
 //! analysis    equivalent conicity and geometry curves (uses geometry, search and table)
 //! ```
 //!
-//! The contact element that joins a search (or the table) with the mechanics per wheel, the
-//! hybrid switch, still lives in `wheelrail-sim` (`contact_model`). Units and sign conventions
-//! are fixed once, in [`units`]: SI everywhere, forces acting on the wheel.
+//! Units and sign conventions are fixed once, in [`units`]: SI everywhere, forces acting on
+//! the wheel.
 //!
 //! ## When not to use it
 //! The contact model is Hertzian (elliptic patches from the local curvatures) with FASTSIM
@@ -31,6 +33,7 @@
 
 pub mod analysis;
 pub mod cancel;
+pub mod contact;
 pub mod error;
 pub mod geometry;
 pub mod mechanics;
@@ -44,8 +47,10 @@ pub use analysis::{
     equivalent_conicity_from_delta_r, geometry_curves,
 };
 pub use cancel::CancelFlag;
+pub use contact::{ContactForces, ContactMode, ContactParams, WheelsetContact};
 pub use error::{
-    ContactError, Error, FileFormatError, ParamError, ProfileError, Result, TableError,
+    ContactError, ElementError, Error, FileFormatError, NameError, ParamError, ProfileError,
+    Result, TableError,
 };
 pub use geometry::{ContactGeometry, RailOffset, Track, Wheelset, WheelsetFrame, WheelsetPose};
 pub use mechanics::creep::fastsim::{

@@ -385,6 +385,16 @@ impl From<PyWrError> for PyErr {
             ce::Error::Table(ce::TableError::OutOfTable { .. }) => raise(py, Kind::OutOfRange, msg),
             ce::Error::Table(ce::TableError::File(_)) => raise(py, Kind::FileFormat, msg),
             ce::Error::Table(_) => raise(py, Kind::Table, msg),
+            ce::Error::Name(_) => raise(py, Kind::OutOfRange, msg),
+            ce::Error::Element(ce::ElementError::NeedsTable { .. }) => raise(py, Kind::Table, msg),
+            ce::Error::Element(ce::ElementError::OutsideTable { .. }) => {
+                raise(py, Kind::OutOfRange, msg)
+            }
+            ce::Error::Element(ce::ElementError::Wheel {
+                source: ce::ContactError::Param(_),
+                ..
+            }) => raise(py, Kind::OutOfRange, msg),
+            ce::Error::Element(ce::ElementError::Wheel { .. }) => raise(py, Kind::Convergence, msg),
             ce::Error::Io { .. } => PyOSError::new_err(msg),
             ce::Error::Interrupted(_) => PyKeyboardInterrupt::new_err(msg),
         })
@@ -407,10 +417,9 @@ impl From<PySimError> for PyErr {
         match e.0 {
             S::Core(core) => PyWrError(core).into(),
             S::Param(_)
-            | S::UnknownMode(_)
+            | S::Name(_)
             | S::Limit { .. }
             | S::StepLimit { .. }
-            | S::UnknownOption { .. }
             | S::OutsideTable { .. } => Python::attach(|py| raise(py, Kind::OutOfRange, msg)),
             S::TableMismatch(_) => Python::attach(|py| raise(py, Kind::Table, msg)),
             S::Contact {

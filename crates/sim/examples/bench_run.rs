@@ -21,8 +21,8 @@
 use std::sync::Arc;
 use std::time::Instant;
 
+use wheelrail_core::contact::ContactStats;
 use wheelrail_core::units::Side;
-use wheelrail_sim::contact_model::ContactStats;
 use wheelrail_sim::{
     ContactMode, Results, Simulation, generate_table, geometry, scenario, simulate,
 };
@@ -101,7 +101,7 @@ fn main() {
             }
             step_walls.push(start.elapsed().as_secs_f64());
             tread_walls.push(tread.unwrap_or(0.0));
-            last = Some((res, sim.steps().0, sim.system().contact().stats));
+            last = Some((res, sim.steps().0, *sim.system().contact().stats()));
         }
         let (results, steps, stats) = last.expect("one run");
         runs.push(ModeRun {

@@ -1,6 +1,8 @@
 //! Errors of the simulation: bad configuration (before the run starts) and a run that stops.
 
-use wheelrail_core::error::{ContactError, Error as CoreError, ParamError};
+use wheelrail_core::error::{
+    ContactError, ElementError, Error as CoreError, NameError, ParamError,
+};
 
 /// A simulation error.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -8,19 +10,10 @@ pub enum SimError {
     /// A configuration parameter out of range.
     #[error(transparent)]
     Param(#[from] ParamError),
-    /// An unknown contact mode name.
-    #[error("unknown contact mode {0:?}; valid modes: \"online\", \"offline\", \"hybrid\"")]
-    UnknownMode(String),
-    /// An unknown name for a string-valued option (`switching`, `seeding`, `table_exit`).
-    #[error("unknown {option} {value:?}; valid values: {valid}")]
-    UnknownOption {
-        /// The option's name.
-        option: &'static str,
-        /// The value received.
-        value: String,
-        /// The valid values.
-        valid: &'static str,
-    },
+    /// An unknown name for a string option (contact mode, `switching`, `seeding`,
+    /// `table_exit`, ...).
+    #[error(transparent)]
+    Name(#[from] NameError),
     /// The wheelset left the contact table's axes with `ContactParams::table_exit = "error"`.
     #[error(
         "at t = {time} s the wheelset (y = {y} m, yaw = {yaw} rad) is outside the contact \
@@ -152,5 +145,41 @@ impl From<wheelrail_core::ProfileError> for SimError {
 impl From<wheelrail_core::TableError> for SimError {
     fn from(e: wheelrail_core::TableError) -> Self {
         SimError::Core(CoreError::Table(e))
+    }
+}
+
+impl SimError {
+    /// An error of the contact element at simulation time `t` \[s\]: a wheel's failure and
+    /// the table exit carry the time; a table that does not fit is [`SimError::TableMismatch`].
+    pub fn from_contact(t: f64, e: CoreError) -> Self {
+        match e {
+            CoreError::Element(ElementError::Wheel { side, source }) => SimError::Contact {
+                time: t,
+                side,
+                source,
+            },
+            CoreError::Element(ElementError::OutsideTable {
+                y,
+                yaw,
+                y_min,
+                y_max,
+                yaw_min,
+                yaw_max,
+            }) => SimError::OutsideTable {
+                time: t,
+                y,
+                yaw,
+                y_min,
+                y_max,
+                yaw_min,
+                yaw_max,
+            },
+            CoreError::Element(e @ ElementError::NeedsTable { .. }) => {
+                SimError::TableMismatch(e.to_string())
+            }
+            CoreError::Table(wheelrail_core::TableError::Mismatch(m)) => SimError::TableMismatch(m),
+            CoreError::Name(n) => SimError::Name(n),
+            other => SimError::Core(other),
+        }
     }
 }

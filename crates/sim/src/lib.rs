@@ -2,7 +2,8 @@
 //!
 //! Suspended-wheelset simulation with `online`, `offline` and `hybrid` wheel/rail contact
 //! (Sugiyama & Suda 2009, Sec. 3.3-4): a six-degree-of-freedom wheelset on primary springs
-//! ([`model`]), contact forces from the chosen contact search ([`contact_model`]), fixed-step
+//! ([`model`]), contact forces from the contact element of `wheelrail-core`
+//! ([`WheelsetContact`](wheelrail_core::contact::WheelsetContact)), fixed-step
 //! RK4 or adaptive DOPRI5 integration ([`integrate`]), ready-made [`scenario`]s and recorded
 //! [`results`] with their HDF5 file.
 //!
@@ -14,7 +15,6 @@
 //! ```
 
 pub mod config;
-pub mod contact_model;
 pub mod error;
 pub mod integrate;
 pub mod model;

@@ -31,6 +31,7 @@ use nalgebra::{Matrix3, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 use wheelrail_core::error::{ParamError, ensure_non_negative, ensure_param, ensure_positive};
 use wheelrail_core::geometry::{WheelsetFrame, WheelsetPose};
+use wheelrail_core::search::WheelsetVelocity;
 
 /// Number of state variables: 6 positions and 6 velocities.
 pub const STATE_LEN: usize = 12;
@@ -54,15 +55,55 @@ pub const STATE_NAMES: [&str; STATE_LEN] = [
 /// The state vector $[x, y, z, \psi, \phi, \theta, \dot x, \dot y, \dot z, \dot\psi, \dot\phi, \dot\theta]$.
 pub type State = SVector<f64, STATE_LEN>;
 
+/// Indices of the state variables in [`State`]: the positions, then their rates (the order
+/// of [`STATE_NAMES`]).
+pub mod idx {
+    /// Longitudinal position x \[m\].
+    pub const X: usize = 0;
+    /// Lateral shift y \[m\].
+    pub const Y: usize = 1;
+    /// Vertical position z \[m\] (0 at the centred rest height).
+    pub const Z: usize = 2;
+    /// Yaw ψ \[rad\].
+    pub const YAW: usize = 3;
+    /// Roll φ \[rad\].
+    pub const ROLL: usize = 4;
+    /// Pitch θ (axle rotation) \[rad\].
+    pub const PITCH: usize = 5;
+    /// Longitudinal velocity \[m/s\].
+    pub const VX: usize = 6;
+    /// Lateral velocity \[m/s\].
+    pub const VY: usize = 7;
+    /// Vertical velocity \[m/s\].
+    pub const VZ: usize = 8;
+    /// Yaw rate \[rad/s\].
+    pub const YAW_RATE: usize = 9;
+    /// Roll rate \[rad/s\].
+    pub const ROLL_RATE: usize = 10;
+    /// Pitch rate (axle spin) \[rad/s\].
+    pub const PITCH_RATE: usize = 11;
+}
+
 /// Pose of a state (for the contact geometry).
 #[inline]
 pub fn pose(q: &State) -> WheelsetPose {
     WheelsetPose {
-        x: q[0],
-        y: q[1],
-        z: q[2],
-        yaw: q[3],
-        roll: q[4],
+        x: q[idx::X],
+        y: q[idx::Y],
+        z: q[idx::Z],
+        yaw: q[idx::YAW],
+        roll: q[idx::ROLL],
+    }
+}
+
+/// Velocities of a state (for the contact element).
+#[inline]
+pub fn velocity(q: &State) -> WheelsetVelocity {
+    WheelsetVelocity {
+        linear: [q[idx::VX], q[idx::VY], q[idx::VZ]],
+        roll_rate: q[idx::ROLL_RATE],
+        yaw_rate: q[idx::YAW_RATE],
+        pitch_rate: q[idx::PITCH_RATE],
     }
 }
 

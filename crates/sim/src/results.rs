@@ -9,8 +9,8 @@ use serde::{Deserialize, Serialize};
 use wheelrail_core::units::Side;
 
 use crate::config::{ContactMode, SimConfig};
-use crate::contact_model::ContactState;
-use crate::model::State;
+use crate::model::{State, idx};
+use wheelrail_core::contact::ContactForces;
 
 /// Counters and timing of a run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -70,8 +70,20 @@ pub struct Results {
     pub roll: Vec<f64>,
     /// Yaw \[rad\].
     pub yaw: Vec<f64>,
+    /// Longitudinal velocity [m/s].
+    #[serde(default)]
+    pub vx: Vec<f64>,
     /// Lateral velocity [m/s].
     pub vy: Vec<f64>,
+    /// Vertical velocity [m/s].
+    #[serde(default)]
+    pub vz: Vec<f64>,
+    /// Roll rate [rad/s].
+    #[serde(default)]
+    pub roll_rate: Vec<f64>,
+    /// Yaw rate [rad/s].
+    #[serde(default)]
+    pub yaw_rate: Vec<f64>,
     /// Axle spin (pitch rate) [rad/s].
     pub pitch_rate: Vec<f64>,
     /// Contact angle of the main patch per wheel \[rad\] (NaN: no contact).
@@ -135,7 +147,11 @@ macro_rules! every_series {
             z,
             roll,
             yaw,
+            vx,
             vy,
+            vz,
+            roll_rate,
+            yaw_rate,
             pitch_rate,
             contact_angle,
             contact_y,
@@ -206,18 +222,22 @@ impl Results {
         &mut self,
         t: f64,
         q: &State,
-        contacts: &ContactState,
+        contacts: &ContactForces,
         static_wheel_load: f64,
         true_penetration: [f64; 2],
     ) {
         self.t.push(t);
-        self.x.push(q[0]);
-        self.y.push(q[1]);
-        self.z.push(q[2]);
-        self.yaw.push(q[3]);
-        self.roll.push(q[4]);
-        self.vy.push(q[7]);
-        self.pitch_rate.push(q[11]);
+        self.x.push(q[idx::X]);
+        self.y.push(q[idx::Y]);
+        self.z.push(q[idx::Z]);
+        self.yaw.push(q[idx::YAW]);
+        self.roll.push(q[idx::ROLL]);
+        self.vx.push(q[idx::VX]);
+        self.vy.push(q[idx::VY]);
+        self.vz.push(q[idx::VZ]);
+        self.roll_rate.push(q[idx::ROLL_RATE]);
+        self.yaw_rate.push(q[idx::YAW_RATE]);
+        self.pitch_rate.push(q[idx::PITCH_RATE]);
         let nan = f64::NAN;
         let per = |f: &dyn Fn(Side) -> f64| [f(Side::Right), f(Side::Left)];
         let main = |s: Side| contacts.main_patch(s);
@@ -344,7 +364,11 @@ mod file {
             series("z", &self.z, "m")?;
             series("roll", &self.roll, "rad")?;
             series("yaw", &self.yaw, "rad")?;
+            series("vx", &self.vx, "m/s")?;
             series("vy", &self.vy, "m/s")?;
+            series("vz", &self.vz, "m/s")?;
+            series("roll_rate", &self.roll_rate, "rad/s")?;
+            series("yaw_rate", &self.yaw_rate, "rad/s")?;
             series("pitch_rate", &self.pitch_rate, "rad/s")?;
             pair("contact_angle", &self.contact_angle, "rad")?;
             pair("contact_y", &self.contact_y, "m")?;

@@ -3,8 +3,9 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{Matrix2, Vector2, Vector3};
 use wheelrail_core::CancelFlag;
+use wheelrail_core::contact::{ContactForces, SeedState, WheelsetContact};
 use wheelrail_core::geometry::{ContactGeometry, WheelsetFrame};
 use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::table::{ContactTable, GenerateParams};
@@ -13,7 +14,6 @@ use wheelrail_core::units::Side;
 use wheelrail_core::error::ensure_param;
 
 use crate::config::{ContactMode, SimConfig, TIME_TOLERANCE};
-use crate::contact_model::{ContactModel, ContactState, SeedState};
 use crate::error::SimError;
 use crate::integrate::{self, Integrator, OdeSystem, Stages};
 use crate::model::{self, Loads, STATE_LEN, State};
@@ -100,8 +100,8 @@ fn runaway_limits(cfg: &SimConfig) -> [f64; STATE_LEN] {
 #[derive(Clone, Debug)]
 pub struct WheelsetSystem {
     cfg: SimConfig,
-    contact: ContactModel,
-    state: ContactState,
+    contact: WheelsetContact,
+    state: ContactForces,
     /// Runaway bounds of the state, checked before every evaluation: an integrator stage far
     /// outside them (a diverging run) stops with a named error before it reaches the contact
     /// search.
@@ -117,32 +117,24 @@ impl WheelsetSystem {
         table: Option<Arc<ContactTable>>,
     ) -> Result<Self, SimError> {
         cfg.validate()?;
-        if let Some(t) = &table {
-            let expected = model_json(&geom);
-            if t.meta().model_json != expected {
-                return Err(SimError::TableMismatch(
-                    "the table was made for other profiles, dimensions or track".into(),
-                ));
-            }
-            // the file's claim checked: points on the profiles, five nodes recomputed
-            t.verify(&geom)
-                .map_err(|e| SimError::TableMismatch(e.to_string()))?;
-        }
+        // the element checks the table against the geometry (model JSON, five nodes)
+        let contact = WheelsetContact::new(mode, geom, table, &cfg.contact)
+            .map_err(|e| SimError::from_contact(0.0, e))?;
         Ok(Self {
             cfg: cfg.clone(),
-            contact: ContactModel::new(mode, geom, table, &cfg.contact)?,
-            state: ContactState::default(),
+            contact,
+            state: ContactForces::default(),
             limits: runaway_limits(cfg),
         })
     }
 
-    /// The contact model.
-    pub fn contact(&self) -> &ContactModel {
+    /// The contact element.
+    pub fn contact(&self) -> &WheelsetContact {
         &self.contact
     }
 
-    /// The contact state of the last evaluation.
-    pub fn contact_state(&self) -> &ContactState {
+    /// The contact forces of the last evaluation.
+    pub fn contact_state(&self) -> &ContactForces {
         &self.state
     }
 
@@ -161,7 +153,10 @@ impl WheelsetSystem {
             &mut loads,
         );
         self.contact
-            .evaluate(t, q, &frame, &mut self.state, &mut loads)?;
+            .evaluate(&model::pose(q), &model::velocity(q), &mut self.state)
+            .map_err(|e| SimError::from_contact(t, e))?;
+        loads.force += Vector3::from(self.state.force);
+        loads.moment += Vector3::from(self.state.moment);
         Ok((loads, frame))
     }
 }
@@ -464,7 +459,7 @@ impl Simulation {
     }
 
     fn fill_stats(&self, results: &mut Results) {
-        let c = self.system.contact.stats;
+        let c = *self.system.contact.stats();
         results.stats = RunStats {
             steps: self.steps,
             rejected_steps: self.rejected,

@@ -39,7 +39,7 @@ fn bad_steps_masses_and_modes_are_refused() {
         assert!(e.contains(name), "{name}: {e}");
     }
     let e = "sideways".parse::<ContactMode>().unwrap_err();
-    assert!(msg(e).contains("sideways"));
+    assert!(msg(e.into()).contains("sideways"));
     assert_eq!(
         "Hybrid".parse::<ContactMode>().unwrap(),
         ContactMode::Hybrid

@@ -9,8 +9,8 @@
 
 mod common;
 
+use wheelrail_core::contact::ContactForces;
 use wheelrail_core::units::Side;
-use wheelrail_sim::contact_model::ContactState;
 use wheelrail_sim::model::State;
 use wheelrail_sim::simulation::{generate_table, geometry};
 use wheelrail_sim::{ContactMode, Results, SimConfig, SimError};
@@ -95,7 +95,7 @@ fn curvature_limited_and_clamped_flags_are_recorded_and_counted() {
     let cfg = common::straight_track();
     let mut res = Results::new(&cfg, ContactMode::Offline);
     let q = State::zeros();
-    let mut st = ContactState::default();
+    let mut st = ContactForces::default();
     res.push(0.0, &q, &st, 1.0, [0.0; 2]);
     st.curvature_limited[Side::Left.index()] = true;
     st.clamped = true;

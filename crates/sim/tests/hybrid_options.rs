@@ -10,10 +10,10 @@ mod common;
 
 use std::sync::Arc;
 
+use wheelrail_core::contact::{ContactForces, WheelsetContact, hybrid_online};
 use wheelrail_core::units::Side;
 use wheelrail_sim::config::{Seeding, Switching, TableExit};
-use wheelrail_sim::contact_model::{ContactModel, ContactState, hybrid_online};
-use wheelrail_sim::model::{self, Loads, State};
+use wheelrail_sim::model::{self, State};
 use wheelrail_sim::simulation::{generate_table, geometry};
 use wheelrail_sim::{ContactMode, SimConfig, SimError};
 
@@ -78,28 +78,27 @@ fn at_a_left_flange_pose_only_the_left_wheel_goes_online() {
 
     // and through the contact model, at the rigid pose pressed by 20 um (both wheels loaded)
     let q = rigid_state(&table, 0.009, 20e-6);
-    let frame = geom.frame(&model::pose(&q));
     for (switching, expected) in [
         (Switching::Wheel, [false, true]),
         (Switching::Wheelset, [true, true]),
     ] {
         cfg.contact.hybrid.switching = switching;
-        let mut m = ContactModel::new(
+        let mut m = WheelsetContact::new(
             ContactMode::Hybrid,
             geom.clone(),
             Some(table.clone()),
             &cfg.contact,
         )
         .unwrap();
-        let mut out = ContactState::default();
-        m.evaluate(0.0, &q, &frame, &mut out, &mut Loads::default())
+        let mut out = ContactForces::default();
+        m.evaluate(&model::pose(&q), &model::velocity(&q), &mut out)
             .unwrap();
         assert_eq!(out.online, expected, "{switching:?}");
         assert!(
             out.wheels.iter().all(|w| !w.is_empty()),
             "both wheels loaded"
         );
-        assert_eq!(m.stats.online_per_wheel, [expected[0] as u64, 1]);
+        assert_eq!(m.stats().online_per_wheel, [expected[0] as u64, 1]);
     }
 }
 
@@ -116,26 +115,32 @@ fn table_exit_clamps_with_a_flag_or_stops_with_the_pose_and_range() {
         // clamp (the default): values from the edge, flagged
         assert_eq!(cfg.contact.table_exit, TableExit::Clamp);
         let mut m =
-            ContactModel::new(mode, geom.clone(), Some(table.clone()), &cfg.contact).unwrap();
-        let mut out = ContactState::default();
+            WheelsetContact::new(mode, geom.clone(), Some(table.clone()), &cfg.contact).unwrap();
+        let mut out = ContactForces::default();
         for (q, clamped) in [(&inside, false), (&outside, true), (&inside, false)] {
-            let frame = geom.frame(&model::pose(q));
-            m.evaluate(0.0, q, &frame, &mut out, &mut Loads::default())
+            m.evaluate(&model::pose(q), &model::velocity(q), &mut out)
                 .unwrap();
             assert_eq!(out.clamped, clamped, "{mode:?} at y = {}", q[1]);
         }
         // error: a named error with the pose and the table's range
         cfg.contact.table_exit = TableExit::Error;
         let mut m =
-            ContactModel::new(mode, geom.clone(), Some(table.clone()), &cfg.contact).unwrap();
-        let frame = geom.frame(&model::pose(&inside));
-        m.evaluate(0.0, &inside, &frame, &mut out, &mut Loads::default())
+            WheelsetContact::new(mode, geom.clone(), Some(table.clone()), &cfg.contact).unwrap();
+        m.evaluate(&model::pose(&inside), &model::velocity(&inside), &mut out)
             .unwrap();
         assert!(!out.clamped);
-        let frame = geom.frame(&model::pose(&outside));
         let e = m
-            .evaluate(0.25, &outside, &frame, &mut out, &mut Loads::default())
+            .evaluate(&model::pose(&outside), &model::velocity(&outside), &mut out)
             .unwrap_err();
+        // the element's error has no time; the run adds it
+        assert!(
+            matches!(
+                e,
+                wheelrail_core::Error::Element(wheelrail_core::ElementError::OutsideTable { .. })
+            ),
+            "{e}"
+        );
+        let e = SimError::from_contact(0.25, e);
         match &e {
             SimError::OutsideTable {
                 time,
@@ -193,7 +198,7 @@ fn options_parse_name_their_valid_values_and_default_in_old_json() {
         ),
     ] {
         let msg = e.to_string();
-        assert!(matches!(e, SimError::UnknownOption { .. }));
+        assert!(e.option == option, "{e:?}");
         assert!(msg.contains(option) && msg.contains(valid), "{msg}");
     }
     // a configuration written before these options existed loads with the defaults

@@ -5,7 +5,7 @@
 //! r0 = 0.46 m, the default 241 x 21 table over y = ±12 mm, yaw = ±20 mrad), started at rest
 //! at several lateral shifts and yaw angles so that the contact points sweep the treads (the
 //! contact angles stay below the 5 deg switching threshold, checked). At each state the
-//! hybrid and the online `ContactModel::evaluate` are compared. The reference is the online
+//! hybrid and the online `WheelsetContact::evaluate` are compared. The reference is the online
 //! evaluation (Newton on Eq. 5 at the actual pose); the tolerance is the 0.1 %:
 //! - per wheel, the normal force of the loaded patch, relative to itself;
 //! - per wheel, the total contact force vector (normal plus creep forces), relative to its
@@ -20,9 +20,9 @@ mod common;
 use std::sync::Arc;
 
 use nalgebra::Vector3;
+use wheelrail_core::contact::{ContactForces, WheelsetContact};
 use wheelrail_core::units::Side;
-use wheelrail_sim::contact_model::{ContactModel, ContactState};
-use wheelrail_sim::model::{self, Loads, State};
+use wheelrail_sim::model::{self, State};
 use wheelrail_sim::simulation::{Simulation, generate_table, geometry};
 use wheelrail_sim::{ContactMode, SimConfig, TableSpec};
 
@@ -88,7 +88,7 @@ fn tread_forces(cfg: &SimConfig, tol: f64) {
     let cfg = cfg.clone();
     let geom = geometry(&cfg).unwrap();
     let table = Arc::new(generate_table(&geom, &cfg, false).unwrap());
-    let mut hybrid = ContactModel::new(
+    let mut hybrid = WheelsetContact::new(
         ContactMode::Hybrid,
         geom.clone(),
         Some(table.clone()),
@@ -96,8 +96,8 @@ fn tread_forces(cfg: &SimConfig, tol: f64) {
     )
     .unwrap();
     let mut online =
-        ContactModel::new(ContactMode::Online, geom.clone(), None, &cfg.contact).unwrap();
-    let (mut sh, mut so) = (ContactState::default(), ContactState::default());
+        WheelsetContact::new(ContactMode::Online, geom.clone(), None, &cfg.contact).unwrap();
+    let (mut sh, mut so) = (ContactForces::default(), ContactForces::default());
     let mut worst = [0.0f64; 4]; // normal force, wheel force, total force, moment
     let mut n = 0;
     for (y0, yaw0) in [
@@ -108,10 +108,9 @@ fn tread_forces(cfg: &SimConfig, tol: f64) {
         (-0.001, -0.003),
     ] {
         for q in states(&cfg, y0, yaw0) {
-            let frame = geom.frame(&model::pose(&q));
-            let (mut lh, mut lo) = (Loads::default(), Loads::default());
-            hybrid.evaluate(0.0, &q, &frame, &mut sh, &mut lh).unwrap();
-            online.evaluate(0.0, &q, &frame, &mut so, &mut lo).unwrap();
+            let (pose, velocity) = (model::pose(&q), model::velocity(&q));
+            hybrid.evaluate(&pose, &velocity, &mut sh).unwrap();
+            online.evaluate(&pose, &velocity, &mut so).unwrap();
             let at = format!(
                 "y0 = {y0}, yaw0 = {yaw0}, y = {:.3e} m, yaw = {:.3e}",
                 q[1], q[3]
@@ -129,8 +128,10 @@ fn tread_forces(cfg: &SimConfig, tol: f64) {
                 worst[0] = worst[0].max(e_n);
                 worst[1] = worst[1].max(e_w);
             }
-            let e_f = rel(lh.force, lo.force);
-            let e_m = (lh.moment - lo.moment).norm() / (lo.force.norm() * ARM);
+            let (fh, fo) = (Vector3::from(sh.force), Vector3::from(so.force));
+            let e_f = rel(fh, fo);
+            let e_m =
+                (Vector3::from(sh.moment) - Vector3::from(so.moment)).norm() / (fo.norm() * ARM);
             assert!(e_f < tol, "total force off by {e_f:.2e} at {at}");
             assert!(
                 e_m < tol,

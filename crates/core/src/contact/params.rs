@@ -1,0 +1,141 @@
+//! Parameters of the contact element: the patch mechanics shared by all modes
+//! ([`ContactParams`]) and the hybrid switching rule ([`HybridParams`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{ParamError, ensure_param, ensure_positive};
+use crate::mechanics::creep::CreepModel;
+use crate::mechanics::hertz::Material;
+use crate::mechanics::normal_force::Damping;
+use crate::search::SearchParams;
+
+use super::mode::{Seeding, Switching, TableExit};
+
+/// When the hybrid mode leaves the table for the on-line Newton search.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HybridParams {
+    /// Contact angle of the table's point above which the search goes on-line \[rad\]
+    /// (default: 5 deg, the paper's threshold).
+    pub angle_threshold: f64,
+    /// Gap of the table's second-point candidate below which both points are searched on-line
+    /// \[m\] (default: `0.5e-3`).
+    pub second_gap_threshold: f64,
+    /// Largest vertical offset of a wheel's contact from the table's rigid pose before the
+    /// search goes on-line \[m\] (default: `0.3e-3`, several static indentations): beyond it the
+    /// wheel is in the air or the pose is not one the table's points belong to. Not in the
+    /// paper, whose rule is the angle and second-point test.
+    /// Applied per wheel: a wheel whose own contact is off the rigid pose goes on-line.
+    #[serde(default = "pose_tolerance_default")]
+    pub pose_tolerance: f64,
+    /// Which wheels a trigger takes on-line (default [`Switching::Wheel`], the paper's).
+    #[serde(default)]
+    pub switching: Switching,
+    /// Where the on-line Newton search starts (default [`Seeding::Table`], the paper's).
+    #[serde(default)]
+    pub seeding: Seeding,
+    /// Correct the table's tread point of a wheel on the table by Newton on Eq. 5 at the
+    /// actual pose (default: `true`). The table's point belongs to the rigid pose; at the
+    /// indented pose the contact point lies a little elsewhere, which changes the rolling
+    /// radius and so the longitudinal creepage at first order. Without the correction the
+    /// hybrid trajectory drifts from the on-line one by up to 0.6 mm in 0.2 s (see
+    /// docs/performance.md). Not in the paper, which uses the table's point on the tread.
+    #[serde(default = "tread_newton_default")]
+    pub tread_newton: bool,
+}
+
+fn tread_newton_default() -> bool {
+    true
+}
+
+fn pose_tolerance_default() -> f64 {
+    0.3e-3
+}
+
+impl Default for HybridParams {
+    fn default() -> Self {
+        Self {
+            angle_threshold: 5f64.to_radians(),
+            second_gap_threshold: 0.5e-3,
+            pose_tolerance: pose_tolerance_default(),
+            switching: Switching::default(),
+            seeding: Seeding::default(),
+            tread_newton: tread_newton_default(),
+        }
+    }
+}
+
+/// Contact model parameters shared by all modes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ContactParams {
+    /// Wheel and rail material (default: steel, G = 82 GPa, ν = 0.28).
+    pub material: Material,
+    /// Coefficient of friction μ [-], e.g. 0.3.
+    pub friction: f64,
+    /// Damping of the normal force law (Eq. 7).
+    pub damping: Damping,
+    /// Creep-force model (default: FASTSIM, three flexibilities, parabolic bound).
+    pub creep: CreepModel,
+    /// The on-line search (nodal spacing, Newton tolerances).
+    pub search: SearchParams,
+    /// Hybrid switching.
+    pub hybrid: HybridParams,
+    /// Lower limit of each relative curvature fed to Hertz [1/m] (default: `0.25`): near a
+    /// conformal contact (S1002 flange root on a UIC60 gauge corner, both R13) the lateral
+    /// relative curvature tends to zero and a Hertzian ellipse would grow without bound;
+    /// the limit caps the semi-axis (for N = 50 kN at about 20 mm). Hertz does not hold there;
+    /// use CONTACT when the conformal patch itself matters.
+    pub min_relative_curvature: f64,
+    /// What the offline and hybrid modes do outside the table's axes (default
+    /// [`TableExit::Clamp`], flagged).
+    #[serde(default)]
+    pub table_exit: TableExit,
+}
+
+impl Default for ContactParams {
+    fn default() -> Self {
+        Self {
+            material: Material::default(),
+            friction: 0.3,
+            damping: Damping::None,
+            creep: CreepModel::default(),
+            search: SearchParams::default(),
+            hybrid: HybridParams::default(),
+            min_relative_curvature: 0.25,
+            table_exit: TableExit::default(),
+        }
+    }
+}
+
+impl ContactParams {
+    /// Checks the parameters.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        ensure_param(
+            self.friction.is_finite() && self.friction >= 0.0 && self.friction <= 2.0,
+            "friction",
+            self.friction,
+            "a friction coefficient in [0, 2]",
+        )?;
+        ensure_param(
+            self.hybrid.angle_threshold.is_finite()
+                && self.hybrid.angle_threshold > 0.0
+                && self.hybrid.angle_threshold < 1.5,
+            "angle_threshold",
+            self.hybrid.angle_threshold,
+            "an angle in (0, 1.5) rad",
+        )?;
+        ensure_param(
+            self.hybrid.second_gap_threshold.is_finite() && self.hybrid.second_gap_threshold >= 0.0,
+            "second_gap_threshold",
+            self.hybrid.second_gap_threshold,
+            "a gap >= 0 m",
+        )?;
+        ensure_param(
+            self.hybrid.pose_tolerance.is_finite() && self.hybrid.pose_tolerance > 0.0,
+            "pose_tolerance",
+            self.hybrid.pose_tolerance,
+            "a length > 0 m",
+        )?;
+        ensure_positive("min_relative_curvature", self.min_relative_curvature)?;
+        self.search.validate()
+    }
+}

@@ -1,0 +1,231 @@
+//! One loaded contact patch, from a contact point in overlap to the force on the wheel
+//! (the patch pipeline of the element):
+//!
+//! 1. **creepages** ξ, η, φ from the wheelset's velocities (Eq. 3, [`creepages`]), with the
+//!    rolling speed V = |vx| (at least 0.01 m/s) as reference;
+//! 2. **indentation rate** $\dot\delta = -\mathbf n\cdot\dot{\mathbf r}^w_P$ of the wheel's
+//!    material point at the patch centre (the rail is fixed);
+//! 3. **Hertz**: relative curvatures A, B from the rolling radius, contact angle and profile
+//!    curvatures ([`limited_curvatures`]), the Hertz constant K, the normal force
+//!    $N = K\delta^{3/2}$ plus damping (Eq. 7, [`NormalForceLaw`]) and the ellipse a, b at N;
+//! 4. **creep forces** Fx, Fy, Mz from the creep model ([`CreepSolver`], FASTSIM by default);
+//!
+//! and the force $N\mathbf n + F_x\mathbf t_x + F_y\mathbf t_y$ (track frame) with the spin
+//! moment $M_z\mathbf n$, acting on the wheel at the patch centre, the point half the
+//! indentation below the wheel's contact point.
+//!
+//! # Curvatures
+//! [`limited_curvatures`]: the relative curvatures of Hertz (A, B) are those of
+//! [`relative_curvatures`]; near-conformal contact (κ_w + κ_r <= min, e.g. the S1002 flange
+//! root on a UIC60 gauge corner) raises A and B to [`ContactParams::min_relative_curvature`]
+//! and flags the patch; anything else outside Hertz's inputs (|δ| >= 90 deg, r <= 0, a NaN)
+//! is an error.
+
+use nalgebra::Vector3;
+
+use crate::error::{Error, ParamError};
+use crate::geometry::WheelsetFrame;
+use crate::mechanics::creep::{CreepForces, CreepInput, CreepSolver};
+use crate::mechanics::hertz::{HertzContact, HertzShape, Material, relative_curvatures};
+use crate::mechanics::normal_force::NormalForceLaw;
+use crate::search::point::ContactPoint;
+use crate::search::{Creepages, WheelsetVelocity, creepages};
+
+use super::params::ContactParams;
+
+/// Lowest rolling speed used to normalise the creepages \[m/s\]: at standstill the creepages
+/// are referred to this speed instead of dividing by zero.
+pub const MIN_CREEP_SPEED: f64 = 1e-2;
+
+/// One loaded contact patch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatchForces {
+    /// The contact point (with its penetration, + overlap).
+    pub point: ContactPoint,
+    /// Penetration rate dδ/dt [m/s] (+ closing).
+    pub penetration_rate: f64,
+    /// Normal force N on the wheel \[N\].
+    pub normal_force: f64,
+    /// The Hertz patch at N (a along the rolling direction, b lateral).
+    pub hertz: HertzContact,
+    /// The ellipse's shape: the relative curvatures A, B fed to Hertz (after the
+    /// near-conformal limit) and the elliptic integrals.
+    pub shape: HertzShape,
+    /// Creepages and contact frame.
+    pub creepages: Creepages,
+    /// Creep forces on the wheel, contact frame.
+    pub creep: CreepForces,
+    /// Total contact force on the wheel, track frame \[N\].
+    pub force_tr: [f64; 3],
+}
+
+/// Relative curvatures (A, B) [1/m] fed to Hertz at a point with rolling radius
+/// `rolling_radius` \[m\], contact angle `contact_angle` \[rad\] and lateral profile curvatures
+/// `curvature_wheel`, `curvature_rail` [1/m] (signs of [`relative_curvatures`]), each raised
+/// to `min_curvature` [1/m]; the flag says whether one was raised. Near-conformal contact
+/// (κ_w + κ_r <= 0, outside Hertz theory, which [`relative_curvatures`] rejects) is
+/// regularised the same way: A = cos δ / (2 r), B raised to the limit, flagged.
+///
+/// Errors (the named parameter and its valid range): r not finite or <= 0, |δ| >= π/2 or not
+/// finite, a curvature not finite.
+pub fn limited_curvatures(
+    rolling_radius: f64,
+    contact_angle: f64,
+    curvature_wheel: f64,
+    curvature_rail: f64,
+    min_curvature: f64,
+) -> Result<(f64, f64, bool), ParamError> {
+    let (a, b) = match relative_curvatures(
+        rolling_radius,
+        contact_angle,
+        curvature_wheel,
+        curvature_rail,
+    ) {
+        Ok(ab) => ab,
+        // everything else was checked before the curvature sum: near-conformal
+        Err(Error::Param(pe)) if pe.name == "curvature_wheel + curvature_rail" => {
+            (contact_angle.cos() / (2.0 * rolling_radius), 0.0)
+        }
+        Err(Error::Param(pe)) => return Err(pe),
+        Err(other) => {
+            // relative_curvatures returns parameter errors only
+            debug_assert!(false, "unexpected {other}");
+            return Err(ParamError::new(
+                "contact_angle",
+                contact_angle,
+                "inputs accepted by relative_curvatures",
+            ));
+        }
+    };
+    let limited = !(a >= min_curvature && b >= min_curvature);
+    Ok((a.max(min_curvature), b.max(min_curvature), limited))
+}
+
+/// The patch mechanics of the element: material, normal force law, creep model and friction,
+/// with the creep model's workspace preallocated (an evaluation allocates nothing).
+#[derive(Clone, Debug)]
+pub struct PatchModel {
+    material: Material,
+    law: NormalForceLaw,
+    creep: CreepSolver,
+    friction: f64,
+    min_relative_curvature: f64,
+}
+
+impl PatchModel {
+    /// The mechanics of `params` (material, damping, creep model, friction, curvature limit).
+    pub fn new(params: &ContactParams) -> Result<Self, Error> {
+        params.validate()?;
+        Ok(Self {
+            material: params.material,
+            law: NormalForceLaw::new(params.damping)?,
+            creep: CreepSolver::new(params.creep)?,
+            friction: params.friction,
+            min_relative_curvature: params.min_relative_curvature,
+        })
+    }
+
+    /// Normal and creep forces at `point` (in overlap) of the wheelset in `frame` with yaw
+    /// `yaw` \[rad\] moving at `velocity`, by the pipeline of the [module docs](self); the flag
+    /// says whether a relative curvature was raised to the limit. No heap allocation.
+    ///
+    /// Errors: [`Error::Param`] for inputs outside the models' ranges (a curvature, an angle,
+    /// a creepage), other core errors as the models return them.
+    pub fn forces(
+        &mut self,
+        frame: &WheelsetFrame,
+        yaw: f64,
+        velocity: &WheelsetVelocity,
+        point: &ContactPoint,
+    ) -> Result<(PatchForces, bool), Error> {
+        let p = point;
+        let speed = velocity.linear[0].abs().max(MIN_CREEP_SPEED);
+        let cr = creepages(frame, yaw, velocity, p, speed)?;
+        // indentation rate: the wheel material point moves into the rail along -n
+        let n = Vector3::from(p.normal);
+        let at = Vector3::from(p.position) - n * (0.5 * p.penetration);
+        let omega = velocity.angular(frame, yaw);
+        let v = Vector3::from(velocity.linear) + omega.cross(&(at - frame.center));
+        let rate = -n.dot(&v);
+        // Hertz, with the relative curvatures limited below near conformal contact
+        let (a_curv, b_curv, limited) = limited_curvatures(
+            p.rolling_radius,
+            p.contact_angle,
+            p.curvature_wheel,
+            p.curvature_rail,
+            self.min_relative_curvature,
+        )?;
+        let shape = HertzShape::new(a_curv, b_curv)?;
+        let k = shape.hertz_constant(&self.material);
+        let nf = self.law.eval(k, p.penetration, rate)?;
+        let hertz = shape.contact_from_force(nf.force, &self.material)?;
+        let creep = if nf.force > 0.0 && hertz.a > 0.0 {
+            self.creep.creep_forces(&CreepInput {
+                a: hertz.a,
+                b: hertz.b,
+                xi: cr.xi,
+                eta: cr.eta,
+                phi: cr.phi,
+                normal_force: nf.force,
+                mu: self.friction,
+                shear_modulus: self.material.shear_modulus(),
+                poisson: self.material.poisson(),
+            })?
+        } else {
+            CreepForces::default()
+        };
+        let force = cr.to_track(creep.fx, creep.fy, nf.force);
+        Ok((
+            PatchForces {
+                point: *p,
+                penetration_rate: rate,
+                normal_force: nf.force,
+                hertz,
+                shape,
+                creepages: cr,
+                creep,
+                force_tr: force.into(),
+            },
+            limited,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEG: f64 = std::f64::consts::PI / 180.0;
+
+    #[test]
+    fn curvatures_are_limited_only_near_conformal_contact() {
+        // Johnson's A = cos(delta) / (2 r), B = (kw + kr) / 2 for a 2 deg tread on a 300 mm
+        // crown: not limited
+        let (r, d) = (0.46, 2.0 * DEG);
+        let (a, b, lim) = limited_curvatures(r, d, 0.0, 1.0 / 0.3, 0.25).unwrap();
+        assert_eq!((a, b, lim), (d.cos() / (2.0 * r), 0.5 / 0.3, false));
+        // S1002 flange root (R13 concave, -1/0.013) on a R13 gauge corner (+1/0.013) plus a
+        // little: conformal, B raised to 0.25 1/m, A keeps its value
+        let (a, b, lim) =
+            limited_curvatures(r, 40.0 * DEG, -1.0 / 0.013, 1.0 / 0.013 - 0.1, 0.25).unwrap();
+        assert!(lim);
+        assert_eq!(a, (40.0 * DEG).cos() / (2.0 * r));
+        assert_eq!(b, 0.25);
+        // a small positive sum below the limit: limited too
+        let (_, b, lim) = limited_curvatures(r, 0.0, -10.0, 10.2, 0.25).unwrap();
+        assert!(lim && b == 0.25);
+        // outside Hertz's inputs: named errors
+        let e = limited_curvatures(r, 90.0 * DEG, 0.0, 3.0, 0.25).unwrap_err();
+        assert_eq!(e.name, "contact_angle");
+        let e = limited_curvatures(r, -1.6, 0.0, 3.0, 0.25).unwrap_err();
+        assert_eq!(e.name, "contact_angle");
+        let e = limited_curvatures(0.0, 0.0, 0.0, 3.0, 0.25).unwrap_err();
+        assert_eq!(e.name, "rolling_radius");
+        let e = limited_curvatures(-0.4, 0.0, 0.0, 3.0, 0.25).unwrap_err();
+        assert_eq!(e.name, "rolling_radius");
+        let e = limited_curvatures(r, 0.0, f64::NAN, 3.0, 0.25).unwrap_err();
+        assert_eq!(e.name, "curvature_wheel");
+        let e = limited_curvatures(r, f64::NAN, 0.0, 3.0, 0.25).unwrap_err();
+        assert_eq!(e.name, "contact_angle");
+    }
+}

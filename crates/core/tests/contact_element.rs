@@ -1,0 +1,409 @@
+//! The contact element `WheelsetContact` (S1002 on UIC60 1:40, gauge 1435 mm, flange back
+//! spacing 1360 mm): a warm evaluation allocates nothing in every mode and on every path
+//! (table, tread correction, table-seeded and previous-seeded on-line search, the full-search
+//! fallback outside the table; the robust search of a previous point on its own), bad input gets a named error and leaves the element as it was,
+//! and the per-wheel switching takes only the flanging wheel on-line.
+//!
+//! The allocation counter is per thread (STACK.md section 5), in this test binary only.
+
+use std::sync::Arc;
+
+use wheelrail_core::contact::{
+    ContactForces, ContactMode, ContactParams, Seeding, Switching, TableExit, WheelsetContact,
+};
+use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset, WheelsetPose};
+use wheelrail_core::profile::builtin::{s1002, uic60};
+use wheelrail_core::search::newton::robust_contact;
+use wheelrail_core::search::rigid::RigidParams;
+use wheelrail_core::search::{SurfaceParams, WheelsetVelocity};
+use wheelrail_core::table::{ContactTable, GenerateParams, LookupCache};
+use wheelrail_core::units::Side;
+use wheelrail_core::{ElementError, Error, TableError};
+
+#[path = "support/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::count_allocs;
+
+fn geometry(gauge: f64) -> Arc<ContactGeometry> {
+    let ws = Wheelset::new(s1002(), 0.46, 1.360).unwrap();
+    let tr = Track::new(uic60(), gauge, 1.0 / 40.0).unwrap();
+    Arc::new(ContactGeometry::new(ws, tr).unwrap())
+}
+
+fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+        .collect()
+}
+
+/// A table over y = ±10 mm (41 nodes) x yaw = ±4 mrad (3 nodes).
+fn table(geom: &Arc<ContactGeometry>) -> Arc<ContactTable> {
+    Arc::new(
+        ContactTable::generate_rigid(
+            geom,
+            &linspace(-0.010, 0.010, 41),
+            &linspace(-0.004, 0.004, 3),
+            &GenerateParams::default(),
+            &RigidParams::default(),
+        )
+        .unwrap(),
+    )
+}
+
+/// The rigid pose at (y, yaw) from the table, pressed down by `press` \[m\] (both wheels
+/// loaded).
+fn pose(table: &ContactTable, x: f64, y: f64, yaw: f64, press: f64) -> WheelsetPose {
+    let lk = table.lookup(y, yaw, &mut LookupCache::new()).unwrap();
+    WheelsetPose {
+        x,
+        y,
+        z: lk.contact.z - press,
+        roll: lk.contact.roll,
+        yaw,
+    }
+}
+
+/// Rolling at 30 m/s with a little lateral and yaw motion.
+fn velocity() -> WheelsetVelocity {
+    WheelsetVelocity {
+        linear: [30.0, 0.05, -0.01],
+        roll_rate: 0.01,
+        yaw_rate: 0.02,
+        pitch_rate: 30.0 / 0.46,
+    }
+}
+
+/// A walk from the tread (y = 1 mm) onto the left flange (y = 9 mm) and back, moving along
+/// the track, as a time integration would.
+fn walk(table: &ContactTable) -> Vec<WheelsetPose> {
+    (0..80)
+        .map(|i| {
+            let s = (i as f64 / 79.0 * std::f64::consts::PI).sin();
+            pose(table, 0.3 * i as f64, 0.001 + 0.008 * s, 0.002 * s, 20e-6)
+        })
+        .collect()
+}
+
+fn params(seeding: Seeding, switching: Switching) -> ContactParams {
+    let mut p = ContactParams::default();
+    p.hybrid.seeding = seeding;
+    p.hybrid.switching = switching;
+    p
+}
+
+#[test]
+fn the_counter_is_live() {
+    assert_eq!(count_allocs(|| vec![1u8; 10]).1, 1);
+}
+
+#[test]
+fn warm_evaluations_allocate_nothing_on_any_path() {
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let poses = walk(&table);
+    // y = 10.5 mm: outside the table's axis (clamped; the hybrid falls back to the full search)
+    let outside = WheelsetPose {
+        y: 0.0105,
+        ..pose(&table, 0.0, 0.0099, 0.0, 20e-6)
+    };
+    let cases = [
+        (ContactMode::Online, Seeding::Table, Switching::Wheel),
+        (ContactMode::Offline, Seeding::Table, Switching::Wheel),
+        (ContactMode::Hybrid, Seeding::Table, Switching::Wheel),
+        (ContactMode::Hybrid, Seeding::Previous, Switching::Wheel),
+        (ContactMode::Hybrid, Seeding::Table, Switching::Wheelset),
+    ];
+    for (mode, seeding, switching) in cases {
+        let mut c = WheelsetContact::new(
+            mode,
+            geom.clone(),
+            Some(table.clone()),
+            &params(seeding, switching),
+        )
+        .unwrap();
+        let mut out = ContactForces::default();
+        let v = velocity();
+        // warm-up: one pass over every pose
+        for p in poses.iter().chain([&outside]) {
+            c.evaluate(p, &v, &mut out).unwrap();
+        }
+        let before = *c.stats();
+        let (_, n) = count_allocs(|| {
+            for _ in 0..3 {
+                for p in poses.iter().chain([&outside]) {
+                    c.evaluate(p, &v, &mut out).unwrap();
+                }
+            }
+        });
+        let label = format!("{mode:?}/{seeding:?}/{switching:?}");
+        assert_eq!(n, 0, "{label}: {n} allocations in {} evaluations", 3 * 81);
+        // the paths the count covered
+        let s = c.stats();
+        if mode == ContactMode::Hybrid {
+            assert!(
+                s.online_per_wheel[1] > before.online_per_wheel[1],
+                "{label}: left on-line"
+            );
+            assert!(
+                s.tread_corrections > before.tread_corrections,
+                "{label}: tread Newton"
+            );
+            assert!(
+                s.fallbacks > before.fallbacks,
+                "{label}: full-search fallback"
+            );
+        }
+        assert_eq!(
+            out.clamped,
+            mode.uses_table(),
+            "{label}: the last pose is outside the table"
+        );
+    }
+}
+
+#[test]
+fn the_robust_search_of_the_previous_points_allocates_nothing() {
+    // the element's last resort for a previous point whose Newton fails (near-conformal
+    // flange root): golden-section search over the wheel's lateral coordinate
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let p = pose(&table, 0.0, 0.009, 0.0, 20e-6);
+    let frame = geom.frame(&p);
+    let lk = table.lookup(p.y, p.yaw, &mut LookupCache::new()).unwrap();
+    let sp = SurfaceParams::of(&lk.contact.wheels[1].primary);
+    robust_contact(&geom, Side::Left, &frame, &sp, 2e-3).unwrap();
+    let (_, n) = count_allocs(|| {
+        for _ in 0..20 {
+            robust_contact(&geom, Side::Left, &frame, &sp, 2e-3).unwrap();
+        }
+    });
+    assert_eq!(n, 0, "{n} allocations in 20 robust searches");
+}
+
+#[test]
+fn the_left_flange_alone_takes_the_left_wheel_online() {
+    // y = 8 mm: the left wheel on its flange, the right one on its tread (table contact
+    // angles checked below); the rigid pose pressed by 20 um loads both wheels
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let lk = table.lookup(0.008, 0.0, &mut LookupCache::new()).unwrap();
+    let angle = |k: usize| {
+        lk.contact.wheels[k]
+            .primary
+            .contact_angle
+            .abs()
+            .to_degrees()
+    };
+    assert!(angle(1) > 30.0, "left table angle {} deg", angle(1));
+    assert!(angle(0) < 5.0, "right table angle {} deg", angle(0));
+    let p = pose(&table, 0.0, 0.008, 0.0, 20e-6);
+    for (switching, expected) in [
+        (Switching::Wheel, [false, true]),
+        (Switching::Wheelset, [true, true]),
+    ] {
+        let mut c = WheelsetContact::new(
+            ContactMode::Hybrid,
+            geom.clone(),
+            Some(table.clone()),
+            &params(Seeding::Table, switching),
+        )
+        .unwrap();
+        let mut out = ContactForces::default();
+        c.evaluate(&p, &velocity(), &mut out).unwrap();
+        assert_eq!(out.online, expected, "{switching:?}");
+        assert!(out.wheels.iter().all(|w| !w.is_empty()), "both loaded");
+        assert_eq!(c.stats().online_per_wheel, [expected[0] as u64, 1]);
+    }
+}
+
+#[test]
+fn totals_are_the_sum_of_the_patches_about_the_centre() {
+    // consistency check of the summation (not a validation): the total force is the sum of
+    // the patch forces, and the vertical force balances roughly twice the static wheel load
+    // pressed in by 20 um (order 1e4 N)
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let mut c =
+        WheelsetContact::new(ContactMode::Online, geom, None, &ContactParams::default()).unwrap();
+    let mut out = ContactForces::default();
+    c.evaluate(
+        &pose(&table, 0.0, 0.002, 0.001, 20e-6),
+        &velocity(),
+        &mut out,
+    )
+    .unwrap();
+    let mut sum = [0.0; 3];
+    for w in &out.wheels {
+        for p in w {
+            for i in 0..3 {
+                sum[i] += p.force_tr[i];
+            }
+        }
+    }
+    for i in 0..3 {
+        assert!(
+            (sum[i] - out.force[i]).abs() <= 1e-9 * out.force[2].abs(),
+            "{i}"
+        );
+    }
+    assert!(out.force[2] > 1e3, "vertical force {} N", out.force[2]);
+    assert!(out.moment.iter().all(|m| m.is_finite()));
+}
+
+#[test]
+fn bad_input_is_named_and_leaves_the_element_as_it_was() {
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let poses = walk(&table);
+    let mut c = WheelsetContact::new(
+        ContactMode::Hybrid,
+        geom.clone(),
+        Some(table.clone()),
+        &ContactParams::default(),
+    )
+    .unwrap();
+    let mut out = ContactForces::default();
+    for p in &poses[..40] {
+        c.evaluate(p, &velocity(), &mut out).unwrap();
+    }
+    let seeds = c.seeds();
+    let good = poses[40];
+    let bad_poses = [
+        (
+            WheelsetPose {
+                y: f64::NAN,
+                ..good
+            },
+            "y",
+        ),
+        (
+            WheelsetPose {
+                z: f64::INFINITY,
+                ..good
+            },
+            "z",
+        ),
+        (WheelsetPose { roll: 0.6, ..good }, "roll"),
+        (WheelsetPose { yaw: -0.5, ..good }, "yaw"),
+        (WheelsetPose { x: 1e8, ..good }, "x"),
+    ];
+    for (p, name) in bad_poses {
+        match c.evaluate(&p, &velocity(), &mut out) {
+            Err(Error::Param(pe)) => assert_eq!(pe.name, name),
+            other => panic!("{name}: {other:?}"),
+        }
+        assert_eq!(c.seeds(), seeds, "{name} changed the element");
+    }
+    let v = velocity();
+    let bad_velocities = [
+        (
+            WheelsetVelocity {
+                linear: [f64::NAN, 0.0, 0.0],
+                ..v
+            },
+            "vx",
+        ),
+        (
+            WheelsetVelocity {
+                linear: [30.0, 1e4, 0.0],
+                ..v
+            },
+            "vy",
+        ),
+        (
+            WheelsetVelocity {
+                linear: [30.0, 0.0, -f64::INFINITY],
+                ..v
+            },
+            "vz",
+        ),
+        (
+            WheelsetVelocity {
+                roll_rate: f64::NAN,
+                ..v
+            },
+            "roll_rate",
+        ),
+        (WheelsetVelocity { yaw_rate: 1e6, ..v }, "yaw_rate"),
+        (
+            WheelsetVelocity {
+                pitch_rate: f64::NEG_INFINITY,
+                ..v
+            },
+            "pitch_rate",
+        ),
+    ];
+    for (v, name) in bad_velocities {
+        match c.evaluate(&good, &v, &mut out) {
+            Err(Error::Param(pe)) => assert_eq!(pe.name, name),
+            other => panic!("{name}: {other:?}"),
+        }
+        assert_eq!(c.seeds(), seeds, "{name} changed the element");
+    }
+    // leaving the table with table_exit = "error": named, with the pose, and no trace
+    let p = ContactParams {
+        table_exit: TableExit::Error,
+        ..ContactParams::default()
+    };
+    let mut strict =
+        WheelsetContact::new(ContactMode::Hybrid, geom.clone(), Some(table.clone()), &p).unwrap();
+    strict.evaluate(&good, &velocity(), &mut out).unwrap();
+    let seeds = strict.seeds();
+    let outside = WheelsetPose { y: 0.011, ..good };
+    match strict.evaluate(&outside, &velocity(), &mut out) {
+        Err(Error::Element(ElementError::OutsideTable { y, y_max, .. })) => {
+            assert_eq!(y, 0.011);
+            assert!((y_max - 0.010).abs() < 1e-15);
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(strict.seeds(), seeds);
+    // the same evaluation sequence after the failures gives the same forces as without them
+    let mut clean = WheelsetContact::new(
+        ContactMode::Hybrid,
+        geom.clone(),
+        Some(table.clone()),
+        &ContactParams::default(),
+    )
+    .unwrap();
+    let mut out_clean = ContactForces::default();
+    for p in &poses[..41] {
+        clean.evaluate(p, &velocity(), &mut out_clean).unwrap();
+    }
+    c.evaluate(&good, &velocity(), &mut out).unwrap();
+    assert_eq!(out, out_clean);
+    assert_eq!(c.stats(), clean.stats());
+}
+
+#[test]
+fn construction_errors_are_named() {
+    let geom = geometry(1.435);
+    for mode in [ContactMode::Offline, ContactMode::Hybrid] {
+        match WheelsetContact::new(mode, geom.clone(), None, &ContactParams::default()) {
+            Err(e @ Error::Element(ElementError::NeedsTable { .. })) => {
+                assert!(e.to_string().contains(mode.name()), "{e}")
+            }
+            other => panic!("{mode:?}: {other:?}"),
+        }
+    }
+    // a table made for another gauge
+    let other = table(&geometry(1.440));
+    match WheelsetContact::new(
+        ContactMode::Hybrid,
+        geom.clone(),
+        Some(other),
+        &ContactParams::default(),
+    ) {
+        Err(Error::Table(TableError::Mismatch(m))) => assert!(m.contains("model"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    // parameters out of range
+    let p = ContactParams {
+        friction: -0.1,
+        ..ContactParams::default()
+    };
+    match WheelsetContact::new(ContactMode::Online, geom, None, &p) {
+        Err(Error::Param(pe)) => assert_eq!(pe.name, "friction"),
+        other => panic!("{other:?}"),
+    }
+}

@@ -468,6 +468,8 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
     maps = wr.fastsim_maps(6e-3, 4e-3, 1e-3, 0.0, 0.0, 1e5, 0.3, nx=4, ny=4)
     pwheel = wr.ParametricWheel.jp1067()
     prail = wr.ParametricRail.uic60()
+    pose0, vel0 = (0.0, 0.0, -2e-5, 0.0, 0.0), (30.0, 0.0, 0.0, 0.0, 0.0, 65.0)  # pressed 20 um
+    forces = wr.WheelsetContact(ws, tr, "hybrid", table).evaluate(pose0, vel0)
     s_w = wheel.s[::4].copy()
     s_r = rail.s[::4].copy()
 
@@ -491,6 +493,9 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
         "EquivalentConicity": lambda: conicity,
         "SimConfig": make_cfg,
         "Results": lambda: results,
+        "WheelsetContact": lambda: wr.WheelsetContact(ws, tr, "hybrid", table),
+        "ContactForces": lambda: forces,
+        "ContactPatch": lambda: forces.left[0],
     }
 
     # valid baseline arguments of every callable with required parameters (and of the costly
@@ -562,6 +567,11 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
         "SimConfig.set_table_axes": dict(y_min=-0.01, y_max=0.01, ny=5, yaw_max=0.01, nyaw=3),
         "SimConfig.section": dict(side="left", y=0.001, z=0.0, roll=0.0),
         "Results.save": dict(path="res.h5"),
+        "WheelsetContact.__new__": dict(wheelset=ws, track=tr, table=table),
+        "WheelsetContact.from_config": dict(config=cfg, mode="online"),
+        "WheelsetContact.evaluate": dict(pose=pose0, velocity=vel0),
+        "WheelsetContact.evaluate_batch": dict(poses=np.array([pose0] * 3),
+                                               velocities=np.array([vel0] * 3)),
     }
     # simulate and the SimConfig time fields can hang until the sim crate bounds steps and
     # samples (test_simulate_* above are xfail until then): swept only with those limits

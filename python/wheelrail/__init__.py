@@ -91,6 +91,12 @@ from . import scenarios  # noqa: F401
 _SIM_ALL = ["SimConfig", "Results", "simulate", "simulation_table", "scenarios"]
 # --- end simulation ---
 
+# --- contact element ---
+from ._core import WheelsetContact, ContactForces, ContactPatch  # noqa: F401
+
+_CONTACT_ALL = ["WheelsetContact", "ContactForces", "ContactPatch"]
+# --- end contact element ---
+
 __all__ = [
     "__version__",
     "WheelRailError",
@@ -112,4 +118,5 @@ __all__ = [
     "fastsim",
     "fastsim_batch",
     "fastsim_maps",
-] + _PROFILES_ALL + _TABLE_ALL + _GEOMETRY_ALL + _SIM_ALL
+]
+__all__ += _PROFILES_ALL + _TABLE_ALL + _GEOMETRY_ALL + _SIM_ALL + _CONTACT_ALL

@@ -889,7 +889,15 @@ class Results:
     @property
     def yaw(self) -> NDArray[np.float64]: ...  # (n,) [rad]
     @property
+    def vx(self) -> NDArray[np.float64]: ...  # (n,) [m/s]
+    @property
     def vy(self) -> NDArray[np.float64]: ...  # (n,) [m/s]
+    @property
+    def vz(self) -> NDArray[np.float64]: ...  # (n,) [m/s]
+    @property
+    def roll_rate(self) -> NDArray[np.float64]: ...  # (n,) [rad/s]
+    @property
+    def yaw_rate(self) -> NDArray[np.float64]: ...  # (n,) [rad/s]
     @property
     def pitch_rate(self) -> NDArray[np.float64]: ...  # (n,) [rad/s]
     @property
@@ -942,3 +950,65 @@ def simulate(config: SimConfig, mode: Literal["online", "offline", "hybrid"] = "
              progress: bool = False) -> Results: ...
 def simulation_table(config: SimConfig, progress: bool = False) -> ContactTable: ...
 def _flange_climb() -> SimConfig: ...
+
+# --- contact element ---
+__all__ += ["WheelsetContact", "ContactForces", "ContactPatch"]
+
+@final
+class ContactPatch:
+    @property
+    def point(self) -> ContactPoint: ...
+    @property
+    def normal_force(self) -> float: ...  # [N]
+    @property
+    def penetration(self) -> float: ...  # [m], + overlap
+    @property
+    def penetration_rate(self) -> float: ...  # [m/s], + closing
+    @property
+    def creepages(self) -> tuple[float, float, float]: ...  # (xi [-], eta [-], spin [1/m])
+    @property
+    def creep_forces(self) -> CreepForces: ...
+    @property
+    def hertz(self) -> HertzContact: ...
+    @property
+    def force(self) -> NDArray[np.float64]: ...  # (3,) [N], track frame
+
+@final
+class ContactForces:
+    @property
+    def force(self) -> NDArray[np.float64]: ...  # (3,) [N], track frame
+    @property
+    def moment(self) -> NDArray[np.float64]: ...  # (3,) [N m] about the wheelset centre
+    @property
+    def online(self) -> NDArray[np.bool_]: ...  # (2,) right, left
+    @property
+    def curvature_limited(self) -> NDArray[np.bool_]: ...  # (2,)
+    @property
+    def clamped(self) -> bool: ...
+    @property
+    def right(self) -> list[ContactPatch]: ...
+    @property
+    def left(self) -> list[ContactPatch]: ...
+
+@final
+class WheelsetContact:
+    def __new__(cls, wheelset: Wheelset, track: Track,
+                 mode: Literal["online", "offline", "hybrid"] = "hybrid",
+                 table: Optional[ContactTable] = None, *, friction: Optional[float] = None,
+                 switching: Optional[str] = None, seeding: Optional[str] = None,
+                 tread_newton: Optional[bool] = None, table_exit: Optional[str] = None,
+                 angle_threshold: Optional[float] = None,
+                 second_gap_threshold: Optional[float] = None,
+                 pose_tolerance: Optional[float] = None) -> WheelsetContact: ...
+    @staticmethod
+    def from_config(config: SimConfig, mode: Literal["online", "offline", "hybrid"] = "hybrid",
+                    table: Optional[ContactTable] = None) -> WheelsetContact: ...
+    @property
+    def mode(self) -> str: ...
+    @property
+    def stats(self) -> dict: ...
+    def reset(self) -> None: ...
+    # pose (x, y, z, roll, yaw) [m, rad]; velocity (vx, vy, vz, roll_rate, yaw_rate, spin_rate)
+    def evaluate(self, pose: ArrayLike, velocity: ArrayLike) -> ContactForces: ...
+    def evaluate_batch(self, poses: ArrayLike, velocities: ArrayLike) -> dict: ...
+# --- end contact element ---

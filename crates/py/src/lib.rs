@@ -18,6 +18,7 @@ pub mod mechanics;
 pub mod profile;
 pub mod sim;
 pub mod table;
+pub mod wheelset_contact;
 
 /// The extension module.
 #[pymodule]
@@ -30,6 +31,7 @@ pub fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     contact::register(m)?;
     table::register(m)?;
     geometry::register(m)?;
+    wheelset_contact::register(m)?;
     Ok(())
 }
 

@@ -19,6 +19,13 @@ pub struct PyHertzContact {
     shape: wc::HertzShape,
 }
 
+impl PyHertzContact {
+    /// The patch `contact` of ellipse `shape`.
+    pub(crate) fn from_parts(contact: wc::HertzContact, shape: wc::HertzShape) -> Self {
+        Self { contact, shape }
+    }
+}
+
 #[wheelrail_py_macros::guarded]
 #[pymethods]
 impl PyHertzContact {

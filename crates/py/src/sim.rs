@@ -369,7 +369,11 @@ series! {
     z: "Vertical position from the centred rest position [m] (+ up).",
     roll: "Roll [rad].",
     yaw: "Yaw [rad].",
+    vx: "Longitudinal velocity [m/s].",
     vy: "Lateral velocity [m/s].",
+    vz: "Vertical velocity [m/s].",
+    roll_rate: "Roll rate [rad/s].",
+    yaw_rate: "Yaw rate [rad/s].",
     pitch_rate: "Axle spin [rad/s].",
 }
 
@@ -478,7 +482,7 @@ fn simulate(
     table: Option<PyRef<'_, PyContactTable>>,
     progress: bool,
 ) -> PyResult<PyResults> {
-    let mode: ContactMode = mode.parse().map_err(PySimError)?;
+    let mode: ContactMode = mode.parse::<ContactMode>().map_err(PySimError::from)?;
     let cfg = config.0.clone();
     check_table_nodes(cfg.table.ny, cfg.table.nyaw)?;
     let table = table.map(|t| t.0.clone());
@@ -636,7 +640,7 @@ impl PySimConfig {
     }
     #[setter]
     fn set_switching(&mut self, v: &str) -> PyResult<()> {
-        self.0.contact.hybrid.switching = v.parse().map_err(PySimError)?;
+        self.0.contact.hybrid.switching = v.parse().map_err(PySimError::from)?;
         Ok(())
     }
 
@@ -649,7 +653,7 @@ impl PySimConfig {
     }
     #[setter]
     fn set_seeding(&mut self, v: &str) -> PyResult<()> {
-        self.0.contact.hybrid.seeding = v.parse().map_err(PySimError)?;
+        self.0.contact.hybrid.seeding = v.parse().map_err(PySimError::from)?;
         Ok(())
     }
 
@@ -673,7 +677,7 @@ impl PySimConfig {
     }
     #[setter]
     fn set_table_exit(&mut self, v: &str) -> PyResult<()> {
-        self.0.contact.table_exit = v.parse().map_err(PySimError)?;
+        self.0.contact.table_exit = v.parse().map_err(PySimError::from)?;
         Ok(())
     }
 }

@@ -141,7 +141,11 @@ impl WheelsetSystem {
     /// Total loads at state `q` and time `t` (contact state kept for inspection).
     pub fn loads(&mut self, t: f64, q: &State) -> Result<(Loads, WheelsetFrame), SimError> {
         integrate::check_state(t, q, &self.limits)?;
-        let frame = self.contact.geometry().frame(&model::pose(q));
+        self.contact
+            .evaluate(&model::pose(q), &model::velocity(q), &mut self.state)
+            .map_err(|e| SimError::from_contact(t, e))?;
+        // the element placed the wheelset at this pose already
+        let frame = *self.contact.frame();
         let mut loads = Loads::default();
         loads.force.z -= self.cfg.body.mass * self.cfg.gravity + self.cfg.vertical_load;
         model::suspension_loads(
@@ -152,9 +156,6 @@ impl WheelsetSystem {
             self.cfg.speed,
             &mut loads,
         );
-        self.contact
-            .evaluate(&model::pose(q), &model::velocity(q), &mut self.state)
-            .map_err(|e| SimError::from_contact(t, e))?;
         loads.force += Vector3::from(self.state.force);
         loads.moment += Vector3::from(self.state.moment);
         Ok((loads, frame))
@@ -663,13 +664,44 @@ pub fn simulate_cancellable(
     table: Option<Arc<ContactTable>>,
     cancel: &CancelFlag,
 ) -> Result<Results, SimError> {
+    let options = RunOptions {
+        progress: false,
+        cancel: cancel.clone(),
+    };
+    simulate_with(cfg, mode, t_end, table, &options)
+}
+
+/// How [`simulate_with`] runs: a progress bar for the table it generates, and the flag that
+/// stops it.
+#[derive(Clone, Debug, Default)]
+pub struct RunOptions {
+    /// Show a progress bar while the contact table is generated.
+    pub progress: bool,
+    /// Stops the run (and the table generation) once set.
+    pub cancel: CancelFlag,
+}
+
+/// [`simulate`] with [`RunOptions`]: the configuration and the run's limits are checked before
+/// anything is built, the table of the offline and hybrid modes is generated when `table` is
+/// `None` (otherwise checked against the model).
+pub fn simulate_with(
+    cfg: &SimConfig,
+    mode: ContactMode,
+    t_end: f64,
+    table: Option<Arc<ContactTable>>,
+    options: &RunOptions,
+) -> Result<Results, SimError> {
+    let cancel = &options.cancel;
     cfg.validate()?;
     cfg.check_run(t_end)?;
     let geom = geometry(cfg)?;
     let table = match (mode.uses_table(), table) {
         (true, Some(t)) => Some(t),
         (true, None) => Some(Arc::new(generate_table_cancellable(
-            &geom, cfg, false, cancel,
+            &geom,
+            cfg,
+            options.progress,
+            cancel,
         )?)),
         (false, t) => t,
     };

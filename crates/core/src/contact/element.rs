@@ -86,24 +86,32 @@ pub struct WheelsetContact {
     patch: PatchModel,
     params: ContactParams,
     points: WheelContacts,
-    /// Each wheel's points of the previous evaluation: extra seeds for the hybrid's Newton
-    /// search (a tread point still loaded while the table already says flange).
-    previous: [WheelContacts; 2],
-    /// The points of the evaluation under way, committed to `previous` when it succeeds.
-    next_previous: [WheelContacts; 2],
+    /// Two sets of carried state: `carried[current]` from the previous evaluation (read), the
+    /// other written by the evaluation under way and made current when it succeeds (no copy).
+    carried: [Carried; 2],
+    /// Which of `carried` holds the previous evaluation's state.
+    current: usize,
     /// Track X of the wheelset at the previous evaluation \[m\] (to move the previous points
     /// along the track with it).
     previous_x: f64,
-    /// Each wheel's table seeds of the previous (seeded on-line) evaluation, as (seed
-    /// `s_wheel`, `s_wheel` of the point it converged to) \[m\]: a table seed that has hardly
-    /// moved since leads to the same point, which the previous points already track.
-    resolved: [ArrayVec<(f64, f64), 2>; 2],
-    /// The resolved seeds of the evaluation under way, committed with `next_previous`.
-    next_resolved: [ArrayVec<(f64, f64), 2>; 2],
+    /// The wheelset's frame at the last successful evaluation.
+    frame: WheelsetFrame,
     /// The table's jump threshold \[m\]: a table seed moving less than this between two
     /// evaluations stayed on its branch.
     table_jump_threshold: f64,
     stats: ContactStats,
+}
+
+/// What one evaluation leaves for the next, per wheel.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Carried {
+    /// Each wheel's points: extra seeds for the hybrid's Newton search (a tread point still
+    /// loaded while the table already says flange).
+    points: [WheelContacts; 2],
+    /// Each wheel's table seeds of a seeded on-line evaluation, as (seed `s_wheel`,
+    /// `s_wheel` of the point it converged to) \[m\]: a table seed that has hardly moved
+    /// since leads to the same point, which the previous points already track.
+    resolved: [ArrayVec<(f64, f64), 2>; 2],
 }
 
 /// The element's state that carries over from one evaluation to the next (previous points,
@@ -140,6 +148,7 @@ impl WheelsetContact {
             t.verify(&geom)?;
         }
         let search = ContactSearch::new(geom.clone(), &params.search)?;
+        let frame = geom.frame(&WheelsetPose::default());
         let table_jump_threshold = table.as_ref().map_or(1e-3, |t| t.jump_threshold());
         Ok(Self {
             mode,
@@ -150,11 +159,10 @@ impl WheelsetContact {
             patch: PatchModel::new(params)?,
             params: params.clone(),
             points: WheelContacts::new(),
-            previous: [WheelContacts::new(), WheelContacts::new()],
-            next_previous: [WheelContacts::new(), WheelContacts::new()],
+            carried: [Carried::default(), Carried::default()],
+            current: 0,
             previous_x: 0.0,
-            resolved: [ArrayVec::new(), ArrayVec::new()],
-            next_resolved: [ArrayVec::new(), ArrayVec::new()],
+            frame,
             table_jump_threshold,
             stats: ContactStats::default(),
         })
@@ -180,6 +188,13 @@ impl WheelsetContact {
         &self.params
     }
 
+    /// The wheelset's frame (centre and rotation, track frame) at the pose of the last
+    /// successful evaluation (the centred rest pose before the first): a caller that needs it
+    /// for its own loads (suspension attachment points) need not compute it again.
+    pub fn frame(&self) -> &WheelsetFrame {
+        &self.frame
+    }
+
     /// The counters since construction (or the last [`reset`](Self::reset)).
     pub fn stats(&self) -> &ContactStats {
         &self.stats
@@ -188,9 +203,9 @@ impl WheelsetContact {
     /// A copy of the state the next evaluation depends on (no heap allocation).
     pub fn seeds(&self) -> SeedState {
         SeedState {
-            previous: self.previous.clone(),
+            previous: self.carried[self.current].points.clone(),
             previous_x: self.previous_x,
-            resolved: self.resolved.clone(),
+            resolved: self.carried[self.current].resolved.clone(),
             cache: self.cache,
             stats: self.stats,
         }
@@ -198,9 +213,10 @@ impl WheelsetContact {
 
     /// Restores a state saved by [`seeds`](Self::seeds) (no heap allocation).
     pub fn restore_seeds(&mut self, s: &SeedState) {
-        self.previous.clone_from(&s.previous);
+        let c = &mut self.carried[self.current];
+        c.points.clone_from(&s.previous);
+        c.resolved.clone_from(&s.resolved);
         self.previous_x = s.previous_x;
-        self.resolved.clone_from(&s.resolved);
         self.cache = s.cache;
         self.stats = s.stats;
     }
@@ -208,10 +224,7 @@ impl WheelsetContact {
     /// Forgets the previous points and seeds and zeroes the counters: the next evaluation
     /// starts afresh, as the first after construction.
     pub fn reset(&mut self) {
-        for k in 0..2 {
-            self.previous[k].clear();
-            self.resolved[k].clear();
-        }
+        self.carried = [Carried::default(), Carried::default()];
         self.previous_x = 0.0;
         self.cache = LookupCache::default();
         self.stats = ContactStats::default();
@@ -240,9 +253,9 @@ impl WheelsetContact {
         let result = self.evaluate_in(pose, &frame, velocity, out);
         match result {
             Ok(()) => {
-                std::mem::swap(&mut self.previous, &mut self.next_previous);
-                std::mem::swap(&mut self.resolved, &mut self.next_resolved);
+                self.current = 1 - self.current;
                 self.previous_x = pose.x;
+                self.frame = frame;
             }
             Err(_) => {
                 self.stats = stats;
@@ -252,7 +265,7 @@ impl WheelsetContact {
         result
     }
 
-    /// The evaluation proper, writing the carried state to the `next_*` buffers only.
+    /// The evaluation proper, writing the carried state to the set that is not current.
     fn evaluate_in(
         &mut self,
         pose: &WheelsetPose,
@@ -294,7 +307,7 @@ impl WheelsetContact {
         for side in Side::BOTH {
             let k = side.index();
             out.wheels[k].clear();
-            self.next_resolved[k].clear();
+            self.carried[1 - self.current].resolved[k].clear();
             let online = match (&self.mode, &lookup) {
                 (ContactMode::Online, _) => {
                     self.search
@@ -343,7 +356,7 @@ impl WheelsetContact {
                 (_, None) => unreachable!("the table modes have a lookup"),
             };
             out.online[k] = online;
-            self.next_previous[k].clone_from(&self.points);
+            self.carried[1 - self.current].points[k].clone_from(&self.points);
             if online {
                 self.stats.online_wheel_evaluations += 1;
                 self.stats.online_per_wheel[k] += 1;
@@ -418,8 +431,8 @@ impl WheelsetContact {
         let k = side.index();
         let merge = self.params.search.merge_distance;
         let dx = x - self.previous_x;
-        for i in 0..self.previous[k].len() {
-            let mut sp = SurfaceParams::of(&self.previous[k][i]);
+        for i in 0..self.carried[self.current].points[k].len() {
+            let mut sp = SurfaceParams::of(&self.carried[self.current].points[k][i]);
             sp.x_rail += dx;
             if self
                 .points
@@ -500,8 +513,8 @@ impl WheelsetContact {
         self.refine_previous(side, frame, x);
         // 2. the table's points, where they may lead elsewhere
         let track = self.table_jump_threshold;
-        let was_resolved = self.resolved[k].clone();
-        let resolved = &mut self.next_resolved[k];
+        let was_resolved = self.carried[self.current].resolved[k].clone();
+        let resolved = &mut self.carried[1 - self.current].resolved[k];
         let mut failed = false;
         let table_seeds = std::iter::once(primary).chain(second.filter(|_| with_second));
         for p in table_seeds {

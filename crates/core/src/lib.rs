@@ -31,6 +31,9 @@
 //! non-Hertzian contact (worn profiles, gauge-corner contact on worn rails). Use CONTACT
 //! (Vollebregt) when the stresses inside the patch matter.
 
+#[macro_use]
+mod names;
+
 pub mod analysis;
 pub mod cancel;
 pub mod contact;

@@ -102,3 +102,12 @@ impl LengthUnit {
         }
     }
 }
+
+from_names!(Side, "side", "\"right\", \"left\"", {
+    "right" => Side::Right,
+    "left" => Side::Left,
+});
+from_names!(LengthUnit, "units", "\"mm\", \"m\"", {
+    "mm" => LengthUnit::Millimetre,
+    "m" => LengthUnit::Metre,
+});

@@ -314,9 +314,6 @@ impl From<usize> for Count {
     }
 }
 
-/// Largest number of points of a sampled cross-section (`wheel_section`, `rail_section`).
-pub const MAX_SECTION_POINTS: usize = 1_000_000;
-
 /// Bounds of a wheelset pose accepted at the Python boundary: |y| <= 0.1 m (lateral shift
 /// relative to the track centre), |z| <= 0.1 m (from the rest position), |roll| < 0.5 rad,
 /// |yaw| < 0.5 rad. Far beyond any wheel/rail contact (flange contact is at |y| ~ 8 mm,

@@ -12,6 +12,7 @@
 use pyo3::prelude::*;
 
 pub mod contact;
+pub mod convert;
 pub mod errors;
 pub mod geometry;
 pub mod mechanics;

@@ -204,33 +204,9 @@ fn params(
     flexibility: &str,
     grid: &str,
 ) -> PyResult<wc::FastsimParams> {
-    let d = match grid {
-        "strips" => wc::Discretisation::Strips,
-        "contact" => wc::Discretisation::ContactGrid,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "grid = {grid:?} is invalid: expected \"strips\" or \"contact\""
-            )));
-        }
-    };
-    let b = match bound {
-        "parabolic" => wc::TractionBound::Parabolic,
-        "elliptic" => wc::TractionBound::Elliptic,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "bound = {bound:?} is invalid: expected \"parabolic\" or \"elliptic\""
-            )));
-        }
-    };
-    let f = match flexibility {
-        "three" => wc::Flexibility::Three,
-        "single" => wc::Flexibility::Single,
-        _ => {
-            return Err(PyValueError::new_err(format!(
-                "flexibility = {flexibility:?} is invalid: expected \"three\" or \"single\""
-            )));
-        }
-    };
+    let d: wc::Discretisation = crate::convert::parse(grid)?;
+    let b: wc::TractionBound = crate::convert::parse(bound)?;
+    let f: wc::Flexibility = crate::convert::parse(flexibility)?;
     let nx = nx.check("nx", 1, wc::mechanics::creep::fastsim::MAX_GRID)?;
     let ny = ny.check("ny", 1, wc::mechanics::creep::fastsim::MAX_GRID)?;
     let p = wc::FastsimParams::new(nx, ny).map_err(PyWrError::from)?;
@@ -388,8 +364,8 @@ impl<'a> Values<'a> {
     }
 }
 
-/// Pure-Rust batch kernel: row i of `out` (n x 3, row-major) gets (Fx, Fy, Mz) for the
-/// creepages `(xi[i], eta[i], phi[i])`; one workspace for all rows, no allocation.
+/// The batch kernel of core ([`wc::mechanics::creep::batch::fastsim_rows`]) over borrowed
+/// creepage columns.
 pub fn fastsim_batch_into(
     base: &wc::CreepInput,
     p: &wc::FastsimParams,
@@ -398,18 +374,7 @@ pub fn fastsim_batch_into(
     phi: Values<'_>,
     out: &mut [f64],
 ) -> Result<(), wc::Error> {
-    let mut ws = wc::FastsimWorkspace::new(p.nx, p.ny)?;
-    for (i, row) in out.chunks_exact_mut(3).enumerate() {
-        let inp = wc::CreepInput {
-            xi: xi.get(i),
-            eta: eta.get(i),
-            phi: phi.get(i),
-            ..*base
-        };
-        let f = wc::fastsim_into(&inp, p, &mut ws)?;
-        row.copy_from_slice(&[f.fx, f.fy, f.mz]);
-    }
-    Ok(())
+    wc::mechanics::creep::batch::fastsim_rows(base, p, |i| (xi.get(i), eta.get(i), phi.get(i)), out)
 }
 
 /// FASTSIM over arrays of creepages (each a float or a 1-D float64 array of one common

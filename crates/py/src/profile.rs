@@ -31,24 +31,12 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
-fn parse_unit(py: Python<'_>, units: &str) -> PyResult<LengthUnit> {
-    LengthUnit::parse(units).ok_or_else(|| {
-        wr_error(
-            py,
-            Kind::OutOfRange,
-            format!("units = '{units}' is invalid: expected 'mm' or 'm'"),
-        )
-    })
+fn parse_unit(_py: Python<'_>, units: &str) -> PyResult<LengthUnit> {
+    crate::convert::parse(units)
 }
 
-fn parse_format(py: Python<'_>, format: &str) -> PyResult<ProfileFormat> {
-    ProfileFormat::parse(format).ok_or_else(|| {
-        wr_error(
-            py,
-            Kind::OutOfRange,
-            format!("format = '{format}' is invalid: expected 'csv' or 'simpack'"),
-        )
-    })
+fn parse_format(_py: Python<'_>, format: &str) -> PyResult<ProfileFormat> {
+    crate::convert::parse(format)
 }
 
 /// Value/slope/second derivative of `curve` at `s` (float or array-like), vectorised.

@@ -11,21 +11,11 @@ use wheelrail_core::table::MAX_TABLE_NODES;
 use wheelrail_sim::integrate::Integrator;
 use wheelrail_sim::{ContactMode, Results, SimConfig, scenario};
 
-use crate::errors::{Count, PySimError, check_finite, check_pose, interruptible, out_of_range};
+use crate::errors::{Count, PySimError, PyWrError, check_finite, check_pose, interruptible};
 use crate::table::PyContactTable;
 
 /// `OutOfRangeError` unless a table of `ny` x `nyaw` nodes fits [`MAX_TABLE_NODES`] (checked
 /// before the axes are allocated; a config from JSON may carry any counts).
-fn check_table_nodes(ny: usize, nyaw: usize) -> PyResult<()> {
-    match ny.checked_mul(nyaw) {
-        Some(n) if n <= MAX_TABLE_NODES => Ok(()),
-        _ => Err(out_of_range(format!(
-            "table axes ny = {ny}, nyaw = {nyaw} give more than MAX_TABLE_NODES = \
-             {MAX_TABLE_NODES} nodes"
-        ))),
-    }
-}
-
 /// The full configuration of a run (SI units). Edit its attributes, then pass it to
 /// ``wheelrail.simulate``; ``to_json``/``from_json`` round-trip it exactly.
 #[pyclass(name = "SimConfig", module = "wheelrail")]
@@ -237,16 +227,15 @@ impl PySimConfig {
         yaw_max: f64,
         nyaw: Count,
     ) -> PyResult<()> {
-        let ny = ny.check("ny", 0, MAX_TABLE_NODES)?;
-        let nyaw = nyaw.check("nyaw", 0, MAX_TABLE_NODES)?;
-        check_table_nodes(ny, nyaw)?;
-        self.0.table = wheelrail_sim::TableSpec {
+        let spec = wheelrail_sim::TableSpec {
             y_min,
             y_max,
-            ny,
+            ny: ny.check("ny", 0, MAX_TABLE_NODES)?,
             yaw_max,
-            nyaw,
+            nyaw: nyaw.check("nyaw", 0, MAX_TABLE_NODES)?,
         };
+        spec.validate().map_err(PySimError::from)?;
+        self.0.table = spec;
         Ok(())
     }
 
@@ -264,31 +253,18 @@ impl PySimConfig {
         yaw: f64,
         x: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let side = match side {
-            "right" => wheelrail_core::Side::Right,
-            "left" => wheelrail_core::Side::Left,
-            other => {
-                return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                    "side must be \"right\" or \"left\", got {other:?}"
-                )));
-            }
-        };
+        let side: wheelrail_core::Side = crate::convert::parse(side)?;
         check_pose(y, z, roll, yaw)?;
         check_finite("x", x)?;
         let geom = wheelrail_sim::geometry(&self.0).map_err(PySimError)?;
-        let frame = geom.frame(&wheelrail_core::WheelsetPose { x, y, z, roll, yaw });
-        let (mut wy, mut wz) = (Vec::new(), Vec::new());
-        for &s in geom.wheel(side).curve.s() {
-            let p = geom.wheel_point(side, &frame, s, 0.0, &mut 0).position;
-            wy.push(p.y);
-            wz.push(p.z);
-        }
-        let (mut ry, mut rz) = (Vec::new(), Vec::new());
-        for &s in geom.rail(side).curve.s() {
-            let p = geom.rail_point(side, x, s, &mut 0).position;
-            ry.push(p.y);
-            rz.push(p.z);
-        }
+        let pose = wheelrail_core::WheelsetPose { x, y, z, roll, yaw };
+        let wheel = geom
+            .wheel_section_at(side, &pose, geom.wheel(side).curve.s().iter().copied())
+            .map_err(PyWrError::from)?;
+        let rail = geom
+            .rail_section_at(side, x, geom.rail(side).curve.s().iter().copied())
+            .map_err(PyWrError::from)?;
+        let (wy, wz, ry, rz) = (wheel.y, wheel.z, rail.y, rail.z);
         let d = PyDict::new(py);
         d.set_item("wheel_y", PyArray1::from_vec(py, wy))?;
         d.set_item("wheel_z", PyArray1::from_vec(py, wz))?;
@@ -482,28 +458,15 @@ fn simulate(
     table: Option<PyRef<'_, PyContactTable>>,
     progress: bool,
 ) -> PyResult<PyResults> {
-    let mode: ContactMode = mode.parse::<ContactMode>().map_err(PySimError::from)?;
-    let cfg = config.0.clone();
-    check_table_nodes(cfg.table.ny, cfg.table.nyaw)?;
-    let table = table.map(|t| t.0.clone());
+    let mode: ContactMode = crate::convert::parse(mode)?;
+    let (cfg, table) = (config.0.clone(), table.map(|t| t.0.clone()));
     // Ctrl-C: the run checks the flag at every step, the table generation at every node
-    let res = interruptible(py, move |flag| -> Result<Results, PySimError> {
-        // the configuration and the run's limits first: no table is made for a run that
-        // cannot start
-        cfg.validate()?;
-        cfg.check_run(t_end)?;
-        let table = match (mode.uses_table(), table) {
-            (true, None) => {
-                let geom = wheelrail_sim::geometry(&cfg)?;
-                Some(Arc::new(wheelrail_sim::generate_table_cancellable(
-                    &geom, &cfg, progress, flag,
-                )?))
-            }
-            (_, t) => t,
+    let res = interruptible(py, move |flag| {
+        let options = wheelrail_sim::RunOptions {
+            progress,
+            cancel: flag.clone(),
         };
-        Ok(wheelrail_sim::simulate_cancellable(
-            &cfg, mode, t_end, table, flag,
-        )?)
+        wheelrail_sim::simulate_with(&cfg, mode, t_end, table, &options).map_err(PySimError)
     })?;
     Ok(PyResults(res))
 }
@@ -519,7 +482,6 @@ fn simulation_table(
     progress: bool,
 ) -> PyResult<PyContactTable> {
     let cfg = config.0.clone();
-    check_table_nodes(cfg.table.ny, cfg.table.nyaw)?;
     let table = interruptible(py, move |flag| -> Result<_, PySimError> {
         cfg.validate()?;
         let geom = wheelrail_sim::geometry(&cfg)?;
@@ -640,7 +602,7 @@ impl PySimConfig {
     }
     #[setter]
     fn set_switching(&mut self, v: &str) -> PyResult<()> {
-        self.0.contact.hybrid.switching = v.parse().map_err(PySimError::from)?;
+        self.0.contact.hybrid.switching = crate::convert::parse(v)?;
         Ok(())
     }
 
@@ -653,7 +615,7 @@ impl PySimConfig {
     }
     #[setter]
     fn set_seeding(&mut self, v: &str) -> PyResult<()> {
-        self.0.contact.hybrid.seeding = v.parse().map_err(PySimError::from)?;
+        self.0.contact.hybrid.seeding = crate::convert::parse(v)?;
         Ok(())
     }
 
@@ -677,7 +639,7 @@ impl PySimConfig {
     }
     #[setter]
     fn set_table_exit(&mut self, v: &str) -> PyResult<()> {
-        self.0.contact.table_exit = v.parse().map_err(PySimError::from)?;
+        self.0.contact.table_exit = crate::convert::parse(v)?;
         Ok(())
     }
 }

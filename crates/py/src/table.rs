@@ -13,7 +13,7 @@ use wheelrail_core::Side;
 use wheelrail_core::search::rigid::RigidParams;
 use wheelrail_core::table::synthetic::SyntheticModel;
 use wheelrail_core::table::{
-    ContactTable, GenerateParams, LookupCache, OutOfTablePolicy, PointField, TableLookup,
+    ContactTable, GenerateParams, LookupCache, LookupColumns, OutOfTablePolicy, PointField,
 };
 
 use crate::contact::PyRigidContact;
@@ -25,23 +25,11 @@ use crate::errors::{Count, PyWrError, interruptible};
 pub struct PyContactTable(pub Arc<ContactTable>);
 
 fn parse_side(side: &str) -> PyResult<Side> {
-    match side {
-        "right" => Ok(Side::Right),
-        "left" => Ok(Side::Left),
-        other => Err(PyValueError::new_err(format!(
-            "side must be \"right\" or \"left\", got {other:?}"
-        ))),
-    }
+    crate::convert::parse(side)
 }
 
 fn parse_policy(out_of_table: &str) -> PyResult<OutOfTablePolicy> {
-    match out_of_table {
-        "clamp" => Ok(OutOfTablePolicy::Clamp),
-        "error" => Ok(OutOfTablePolicy::Error),
-        other => Err(PyValueError::new_err(format!(
-            "out_of_table must be \"clamp\" or \"error\", got {other:?}"
-        ))),
-    }
+    crate::convert::parse(out_of_table)
 }
 
 /// A numpy array of `shape` from a flat C-order vector.
@@ -55,82 +43,23 @@ fn nd<'py, T: numpy::Element>(
     Ok(arr.into_pyarray(py))
 }
 
-/// Output columns of `lookup_arrays`, filled off the GIL.
-struct Batch {
-    scalars: [Vec<f64>; 4], // y, yaw, z, roll
-    clamped: Vec<bool>,
-    jump: Vec<bool>,        // (n, 2)
-    has_second: Vec<bool>,  // (n, 2)
-    gap: Vec<f64>,          // (n, 2)
-    primary: Vec<Vec<f64>>, // per PointField: (n, 2[, 3])
-    second: Vec<Vec<f64>>,  // per PointField, 0 where there is no second point
-}
+/// The columns of `lookup_arrays` as numpy arrays of the query's shape.
+struct Batch(LookupColumns);
 
 impl Batch {
-    /// `n` lookups; `y` and `yaw` each of length `n` or 1 (broadcast).
-    fn run(
-        t: &ContactTable,
-        n: usize,
-        y: &[f64],
-        yaw: &[f64],
-        policy: OutOfTablePolicy,
-    ) -> wheelrail_core::Result<Batch> {
-        let cols = |w: usize| vec![0.0; n * 2 * w];
-        let mut b = Batch {
-            scalars: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
-            clamped: vec![false; n],
-            jump: vec![false; 2 * n],
-            has_second: vec![false; 2 * n],
-            gap: vec![f64::INFINITY; 2 * n],
-            primary: PointField::ALL.iter().map(|f| cols(f.width())).collect(),
-            second: PointField::ALL.iter().map(|f| cols(f.width())).collect(),
-        };
-        let mut cache = LookupCache::new();
-        let mut r = TableLookup::blank();
-        for i in 0..n {
-            let yi = if y.len() == 1 { y[0] } else { y[i] };
-            let wi = if yaw.len() == 1 { yaw[0] } else { yaw[i] };
-            t.lookup_into(yi, wi, policy, &mut cache, &mut r)?;
-            let c = &r.contact;
-            for (col, v) in b.scalars.iter_mut().zip([c.y, c.yaw, c.z, c.roll]) {
-                col[i] = v;
-            }
-            b.clamped[i] = r.clamped;
-            for k in 0..2 {
-                let w = &c.wheels[k];
-                b.jump[2 * i + k] = r.jump[k];
-                b.has_second[2 * i + k] = w.second.is_some();
-                b.gap[2 * i + k] = w.second_gap();
-                let p = wheelrail_core::table::PointRecord::from_contact(&w.primary);
-                let s = w
-                    .second
-                    .map(|s| wheelrail_core::table::PointRecord::from_contact(&s));
-                for (fi, f) in PointField::ALL.iter().enumerate() {
-                    let wd = f.width();
-                    let at = (2 * i + k) * wd;
-                    b.primary[fi][at..at + wd].copy_from_slice(p.field(*f));
-                    if let Some(s) = &s {
-                        b.second[fi][at..at + wd].copy_from_slice(s.field(*f));
-                    }
-                }
-            }
-        }
-        Ok(b)
-    }
-
     fn into_dict<'py>(self, py: Python<'py>, shape: &[usize]) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         let s2: Vec<usize> = shape.iter().copied().chain([2]).collect();
         let s23: Vec<usize> = shape.iter().copied().chain([2, 3]).collect();
-        let [y, yaw, z, roll] = self.scalars;
-        for (name, v) in [("y", y), ("yaw", yaw), ("z", z), ("roll", roll)] {
+        let c = self.0;
+        for (name, v) in [("y", c.y), ("yaw", c.yaw), ("z", c.z), ("roll", c.roll)] {
             d.set_item(name, nd(py, shape, v)?)?;
         }
-        d.set_item("clamped", nd(py, shape, self.clamped)?)?;
-        d.set_item("jump", nd(py, &s2, self.jump)?)?;
-        d.set_item("has_second", nd(py, &s2, self.has_second)?)?;
-        d.set_item("second_gap", nd(py, &s2, self.gap)?)?;
-        for ((f, p), s) in PointField::ALL.iter().zip(self.primary).zip(self.second) {
+        d.set_item("clamped", nd(py, shape, c.clamped)?)?;
+        d.set_item("jump", nd(py, &s2, c.jump)?)?;
+        d.set_item("has_second", nd(py, &s2, c.has_second)?)?;
+        d.set_item("second_gap", nd(py, &s2, c.second_gap)?)?;
+        for ((f, p), s) in PointField::ALL.iter().zip(c.primary).zip(c.second) {
             let sh = if f.width() == 3 { &s23 } else { &s2 };
             d.set_item(f.name(), nd(py, sh, p)?)?;
             d.set_item(f.name_second(), nd(py, sh, s)?)?;
@@ -281,10 +210,10 @@ impl PyContactTable {
         };
         let n: usize = shape.iter().product();
         let t = &self.0;
-        let batch = py
-            .detach(|| Batch::run(t, n, &yv, &wv, policy))
+        let columns = py
+            .detach(|| t.lookup_columns(n, &yv, &wv, policy))
             .map_err(PyWrError::from)?;
-        batch.into_dict(py, &shape)
+        Batch(columns).into_dict(py, &shape)
     }
 
     /// Lateral shift axis \[m\], shape (n_y,).

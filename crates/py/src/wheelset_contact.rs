@@ -47,21 +47,21 @@ fn contact_params(
     angle_threshold: Option<f64>,
     second_gap_threshold: Option<f64>,
     pose_tolerance: Option<f64>,
-) -> Result<ContactParams, PyWrError> {
+) -> PyResult<ContactParams> {
     if let Some(v) = friction {
         p.friction = v;
     }
     if let Some(v) = switching {
-        p.hybrid.switching = v.parse()?;
+        p.hybrid.switching = crate::convert::parse(v)?;
     }
     if let Some(v) = seeding {
-        p.hybrid.seeding = v.parse()?;
+        p.hybrid.seeding = crate::convert::parse(v)?;
     }
     if let Some(v) = tread_newton {
         p.hybrid.tread_newton = v;
     }
     if let Some(v) = table_exit {
-        p.table_exit = v.parse()?;
+        p.table_exit = crate::convert::parse(v)?;
     }
     if let Some(v) = angle_threshold {
         p.hybrid.angle_threshold = v;
@@ -156,7 +156,7 @@ impl PyWheelsetContact {
         second_gap_threshold: Option<f64>,
         pose_tolerance: Option<f64>,
     ) -> PyResult<Self> {
-        let mode: ContactMode = mode.parse().map_err(PyWrError::from)?;
+        let mode: ContactMode = crate::convert::parse(mode)?;
         let params = contact_params(
             ContactParams::default(),
             friction,
@@ -187,7 +187,7 @@ impl PyWheelsetContact {
         mode: &str,
         table: Option<PyRef<'_, PyContactTable>>,
     ) -> PyResult<Self> {
-        let mode: ContactMode = mode.parse().map_err(PyWrError::from)?;
+        let mode: ContactMode = crate::convert::parse(mode)?;
         let cfg = config.0.clone();
         cfg.validate().map_err(PySimError)?;
         let table = table.map(|t| t.0.clone());

@@ -26,6 +26,6 @@ pub use config::{ContactMode, ContactParams, HybridParams, InitialState, SimConf
 pub use error::SimError;
 pub use results::{Results, RunStats};
 pub use simulation::{
-    Simulation, generate_table, generate_table_cancellable, geometry, simulate,
-    simulate_cancellable,
+    RunOptions, Simulation, generate_table, generate_table_cancellable, geometry, simulate,
+    simulate_cancellable, simulate_with,
 };

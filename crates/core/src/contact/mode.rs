@@ -1,14 +1,10 @@
 //! The string-valued choices of the contact element: the mode and the hybrid rule's options.
 //!
-//! Each parses from its name with [`FromStr`] (case and surrounding blanks ignored) and
-//! returns [`NameError`] naming the option, the value and the valid names otherwise, so that
-//! every binding reports a bad string the same way.
-
-use std::str::FromStr;
+//! Each parses from its name with `FromStr` (case and surrounding blanks ignored) and
+//! returns [`NameError`](crate::error::NameError) naming the option, the value and the valid
+//! names otherwise, so that every binding reports a bad string the same way.
 
 use serde::{Deserialize, Serialize};
-
-use crate::error::NameError;
 
 /// Which contact search the element uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -123,51 +119,23 @@ impl TableExit {
     }
 }
 
-/// `FromStr` for an enum with `ALL`-like variants and a `name()`: the value whose name equals
-/// the trimmed, lower-cased input.
-macro_rules! from_name {
-    ($ty:ty, $option:literal, [$($variant:expr),+], $valid:literal) => {
-        impl FromStr for $ty {
-            type Err = NameError;
-            fn from_str(s: &str) -> Result<Self, NameError> {
-                let key = s.trim().to_ascii_lowercase();
-                [$($variant),+]
-                    .into_iter()
-                    .find(|v| v.name() == key)
-                    .ok_or_else(|| NameError::new($option, s, $valid))
-            }
-        }
-    };
-}
-
-from_name!(
-    ContactMode,
-    "contact mode",
-    [
-        ContactMode::Online,
-        ContactMode::Offline,
-        ContactMode::Hybrid
-    ],
-    "\"online\", \"offline\", \"hybrid\""
-);
-from_name!(
-    Switching,
-    "switching",
-    [Switching::Wheel, Switching::Wheelset],
-    "\"wheel\", \"wheelset\""
-);
-from_name!(
-    Seeding,
-    "seeding",
-    [Seeding::Table, Seeding::Previous],
-    "\"table\", \"previous\""
-);
-from_name!(
-    TableExit,
-    "table_exit",
-    [TableExit::Clamp, TableExit::Error],
-    "\"clamp\", \"error\""
-);
+from_names!(ContactMode, "contact mode", "\"online\", \"offline\", \"hybrid\"", {
+    "online" => ContactMode::Online,
+    "offline" => ContactMode::Offline,
+    "hybrid" => ContactMode::Hybrid,
+});
+from_names!(Switching, "switching", "\"wheel\", \"wheelset\"", {
+    "wheel" => Switching::Wheel,
+    "wheelset" => Switching::Wheelset,
+});
+from_names!(Seeding, "seeding", "\"table\", \"previous\"", {
+    "table" => Seeding::Table,
+    "previous" => Seeding::Previous,
+});
+from_names!(TableExit, "table_exit", "\"clamp\", \"error\"", {
+    "clamp" => TableExit::Clamp,
+    "error" => TableExit::Error,
+});
 
 #[cfg(test)]
 mod tests {

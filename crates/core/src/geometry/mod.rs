@@ -51,12 +51,14 @@
 //! range instead of a meaningless result.
 
 mod frame;
+pub mod section;
 mod track;
 mod wheelset;
 
 pub use frame::{
     MAX_LATERAL_SHIFT, MAX_ROLL, MAX_TRACK_X, MAX_VERTICAL, MAX_YAW, WheelsetFrame, WheelsetPose,
 };
+pub use section::{MAX_SECTION_POINTS, Section};
 pub use track::{RailOffset, Track};
 pub use wheelset::Wheelset;
 

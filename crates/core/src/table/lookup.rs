@@ -527,3 +527,8 @@ mod tests {
         assert!(Axis::new("yaw", vec![0.0], 1).is_ok());
     }
 }
+
+from_names!(OutOfTablePolicy, "out_of_table", "\"clamp\", \"error\"", {
+    "clamp" => OutOfTablePolicy::Clamp,
+    "error" => OutOfTablePolicy::Error,
+});

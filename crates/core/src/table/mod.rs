@@ -10,6 +10,7 @@
 //! | [`jump`] | the contact-point jump rules, jump edges and cells, their codes |
 //! | `contact_table` | [`ContactTable::from_nodes`] and the accessors |
 //! | `lookup` | the interpolation below ([`ContactTable::lookup`], [`OutOfTablePolicy`]) |
+//! | `columns` | many lookups as flat columns ([`ContactTable::lookup_columns`]) |
 //! | `generate` | building a table with a solver, in parallel ([`ContactTable::generate`]) |
 //! | `rigid_table` | tables of the rigid solver and the model JSON ([`model_json`]) |
 //! | `verify` | checking a table against a geometry ([`ContactTable::verify`]) |
@@ -45,6 +46,7 @@
 //! [`ContactTable::save`] / [`ContactTable::load`] (feature `hdf5`) use the HDF5 layout
 //! described in the [`hdf5`] module, readable with h5py alone.
 
+mod columns;
 mod contact_table;
 pub mod field;
 mod generate;
@@ -58,6 +60,7 @@ mod rigid_table;
 pub mod synthetic;
 mod verify;
 
+pub use columns::LookupColumns;
 pub use field::{POINT_LEN, PointField};
 pub use generate::{GenerateParams, MAX_TABLE_NODES};
 pub use jump::{

@@ -19,7 +19,8 @@ use super::models::{PyTrack, PyWheelset};
 use super::shared::{MAX_CURVE_POINTS, Xy, check_count, geometry_for, pair, parse_side};
 use crate::contact::{PyContactPoint, PyRigidContact};
 use crate::errors::PyWrError;
-use crate::errors::{Count, MAX_SECTION_POINTS, check_pose};
+use crate::errors::{Count, check_pose};
+use wheelrail_core::geometry::MAX_SECTION_POINTS;
 
 /// A wheelset paired with a track: gauge points found, rails placed, rest position solved.
 /// Built once per (wheelset, track) pair and reused (see the module docs of
@@ -245,18 +246,11 @@ impl PyContactGeometry {
         let side = parse_side(py, side)?;
         let n = n.check("n", 2, MAX_SECTION_POINTS)?;
         check_pose(y, z, roll, yaw)?;
-        let g = &self.geom;
-        let frame = g.frame(&pose(y, z, roll, yaw));
-        let (lo, hi) = g.wheel(side).curve.range();
-        let (mut ys, mut zs) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        let mut hint = 0;
-        for i in 0..n {
-            let s = lo + (hi - lo) * i as f64 / (n - 1) as f64;
-            let p = g.wheel_point(side, &frame, s, 0.0, &mut hint).position;
-            ys.push(p.y);
-            zs.push(p.z);
-        }
-        Ok((PyArray1::from_vec(py, ys), PyArray1::from_vec(py, zs)))
+        let sec = self
+            .geom
+            .wheel_section(side, &pose(y, z, roll, yaw), n)
+            .map_err(PyWrError::from)?;
+        Ok((PyArray1::from_vec(py, sec.y), PyArray1::from_vec(py, sec.z)))
     }
 
     /// Rail cross-section of ``side`` (canted, placed) in track coordinates at x = 0:
@@ -265,17 +259,11 @@ impl PyContactGeometry {
     fn rail_section<'py>(&self, py: Python<'py>, side: &str, n: Count) -> PyResult<Xy<'py>> {
         let side = parse_side(py, side)?;
         let n = n.check("n", 2, MAX_SECTION_POINTS)?;
-        let g = &self.geom;
-        let (lo, hi) = g.rail(side).curve.range();
-        let (mut ys, mut zs) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        let mut hint = 0;
-        for i in 0..n {
-            let s = lo + (hi - lo) * i as f64 / (n - 1) as f64;
-            let (yy, zz) = g.rail_yz(side, 0.0, s, &mut hint);
-            ys.push(yy);
-            zs.push(zz);
-        }
-        Ok((PyArray1::from_vec(py, ys), PyArray1::from_vec(py, zs)))
+        let sec = self
+            .geom
+            .rail_section(side, 0.0, n)
+            .map_err(PyWrError::from)?;
+        Ok((PyArray1::from_vec(py, sec.y), PyArray1::from_vec(py, sec.z)))
     }
 
     fn __repr__(&self) -> String {

@@ -9,20 +9,12 @@ use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset};
 use wheelrail_core::units::Side;
 
 use super::models::{PyTrack, PyWheelset};
+use crate::errors::Count;
 use crate::errors::PyWrError;
-use crate::errors::{Count, Kind, raise as wr_error};
 
 /// "right" / "left" (OutOfRangeError otherwise).
-pub(crate) fn parse_side(py: Python<'_>, side: &str) -> PyResult<Side> {
-    match side {
-        "right" => Ok(Side::Right),
-        "left" => Ok(Side::Left),
-        other => Err(wr_error(
-            py,
-            Kind::OutOfRange,
-            format!("side = {other:?} is invalid: expected \"right\" or \"left\""),
-        )),
-    }
+pub(crate) fn parse_side(_py: Python<'_>, side: &str) -> PyResult<Side> {
+    crate::convert::parse(side)
 }
 
 /// Largest number of lateral shifts of `geometry_curves` (and of amplitudes of

@@ -628,3 +628,15 @@ pub fn fastsim_maps(input: &CreepInput, params: &FastsimParams) -> Result<Fastsi
     }
     Ok(maps)
 }
+from_names!(TractionBound, "bound", "\"parabolic\", \"elliptic\"", {
+    "parabolic" => TractionBound::Parabolic,
+    "elliptic" => TractionBound::Elliptic,
+});
+from_names!(Flexibility, "flexibility", "\"three\", \"single\"", {
+    "three" => Flexibility::Three,
+    "single" => Flexibility::Single,
+});
+from_names!(Discretisation, "grid", "\"strips\", \"contact\"", {
+    "strips" => Discretisation::Strips,
+    "contact" => Discretisation::ContactGrid,
+});

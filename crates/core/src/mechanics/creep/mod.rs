@@ -12,6 +12,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub mod batch;
 pub mod fastsim;
 pub mod types;
 

@@ -166,3 +166,8 @@ pub fn read_rail_file(
     let p = read_points(path, ProfileKind::Rail, unit, format)?;
     Ok(RailProfile::from_points(p.name, &p.s, &p.f)?)
 }
+
+from_names!(ProfileFormat, "format", "\"csv\", \"simpack\" (also \"txt\", \"prw\", \"prr\")", {
+    "csv" | "txt" | "text" => ProfileFormat::Csv,
+    "simpack" | "prw" | "prr" => ProfileFormat::Simpack,
+});

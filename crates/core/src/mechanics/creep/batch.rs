@@ -1,0 +1,77 @@
+//! FASTSIM over many creepage triples on one patch ([`fastsim_rows`]): one workspace for all
+//! rows, as a creep-force curve, a surface over (ξ, η) or an array binding needs.
+
+use super::fastsim::{FastsimParams, FastsimWorkspace, fastsim_into};
+use super::types::CreepInput;
+use crate::Result;
+
+/// Fills row i of `out` (row-major, 3 values per row: Fx \[N\], Fy \[N\], Mz [N m], as
+/// [`fastsim_into`]) with FASTSIM at the patch and load of `base` and the creepages
+/// `creepages(i)` = (ξ [-], η [-], φ [1/m]); the number of rows is `out.len() / 3`. One
+/// workspace of `params`' grid is allocated; the rows allocate nothing.
+///
+/// Errors: `params` out of range, or the first row whose input [`fastsim_into`] rejects (the
+/// rows before it are filled).
+pub fn fastsim_rows(
+    base: &CreepInput,
+    params: &FastsimParams,
+    creepages: impl Fn(usize) -> (f64, f64, f64),
+    out: &mut [f64],
+) -> Result<()> {
+    let mut ws = FastsimWorkspace::new(params.nx, params.ny)?;
+    for (i, row) in out.chunks_exact_mut(3).enumerate() {
+        let (xi, eta, phi) = creepages(i);
+        let f = fastsim_into(
+            &CreepInput {
+                xi,
+                eta,
+                phi,
+                ..*base
+            },
+            params,
+            &mut ws,
+        )?;
+        row.copy_from_slice(&[f.fx, f.fy, f.mz]);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mechanics::creep::fastsim::fastsim;
+
+    #[test]
+    fn rows_equal_single_calls() {
+        // consistency check: each row is the single call at its creepages
+        let base = CreepInput {
+            a: 6e-3,
+            b: 4e-3,
+            xi: 0.0,
+            eta: 0.0,
+            phi: 0.0,
+            normal_force: 1e5,
+            mu: 0.3,
+            shear_modulus: 82e9,
+            poisson: 0.28,
+        };
+        let p = FastsimParams::new(12, 12).unwrap();
+        let creep = |i: usize| (1e-4 * i as f64, -5e-5 * i as f64, 0.1 * i as f64);
+        let mut out = vec![0.0; 3 * 5];
+        fastsim_rows(&base, &p, creep, &mut out).unwrap();
+        for i in 0..5 {
+            let (xi, eta, phi) = creep(i);
+            let f = fastsim(
+                &CreepInput {
+                    xi,
+                    eta,
+                    phi,
+                    ..base
+                },
+                &p,
+            )
+            .unwrap();
+            assert_eq!(&out[3 * i..3 * i + 3], &[f.fx, f.fy, f.mz]);
+        }
+    }
+}

@@ -282,9 +282,9 @@ def test_csv_round_trip_and_units(tmp_path):
     p = tmp_path / "uic60.dat"
     r.to_csv(p)
     assert wr.RailProfile.from_file(p, format="csv").eval(0.02) == pytest.approx(r.eval(0.02), abs=1e-15)
-    with pytest.raises(wr.OutOfRangeError, match="units = 'inch' is invalid: expected 'mm' or 'm'"):
+    with pytest.raises(wr.OutOfRangeError, match='unknown units "inch"; valid values: "mm", "m"'):
         wr.WheelProfile.from_file(p, units="inch")
-    with pytest.raises(wr.OutOfRangeError, match="format = 'xml'"):
+    with pytest.raises(wr.OutOfRangeError, match='unknown format "xml"'):
         wr.WheelProfile.from_file(p, format="xml")
 
 

@@ -105,11 +105,11 @@ def test_out_of_table_policies(table):
         table.lookup(y=0.02, yaw=0.0, out_of_table="error")
     with pytest.raises(wr.OutOfRangeError, match="yaw"):
         table.lookup(y=0.0, yaw=0.5, out_of_table="error")
-    with pytest.raises(ValueError, match="out_of_table must be"):
+    with pytest.raises(wr.OutOfRangeError, match='unknown out_of_table "extrapolate"'):
         table.lookup(y=0.0, out_of_table="extrapolate")
     with pytest.raises(wr.OutOfRangeError, match="finite"):
         table.lookup(y=float("nan"))
-    with pytest.raises(ValueError, match='side must be "right" or "left"'):
+    with pytest.raises(wr.OutOfRangeError, match='unknown side "middle"; valid values: "right", "left"'):
         table.jump_mask("middle")
     with pytest.raises(wr.TableError, match="valid"):
         table.field("s_wheel")  # a per-wheel field needs a side

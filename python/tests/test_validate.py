@@ -131,11 +131,11 @@ def test_list_and_unknown_case(capsys):
 
 
 def test_default_paths_point_at_the_checkout():
-    here = Path(v.__file__).resolve()
-    assert v.default_data_dir() == here.parents[3] / "shared" / "data" or \
+    here = Path(v.__file__).resolve()  # <checkout>/python/wheelrail/validate/__init__.py
+    assert v.default_data_dir() == here.parents[4] / "shared" / "data" or \
         v.default_data_dir() == Path(__import__("os").environ["WHEELRAIL_SHARED_DATA"])
-    if (here.parents[2] / "Cargo.toml").is_file():
-        assert v.default_out_dir() == here.parents[2] / "docs"
+    if (here.parents[3] / "Cargo.toml").is_file():
+        assert v.default_out_dir() == here.parents[3] / "docs"
 
 
 def test_outside_comparisons_and_consistency_checks_are_separate(tmp_path):

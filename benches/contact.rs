@@ -5,7 +5,7 @@
 //!
 //! `spline_eval`: one cubic-spline evaluation with a warm interval hint.
 //! `hertz`: the Hertz shape solve from (A, B) plus the scaling by N, and the scaling by the
-//! approach alone, as the simulation calls them per contact per step.
+//! penetration alone, as the simulation calls them per contact per step.
 //! `fastsim/{10x10,20x20,40x40}`: the allocation-free FASTSIM kernel (`fastsim_into`) on the
 //! CONTACT case (a = 8 mm, b = 4 mm, N = 82 kN, partial slip), creepages drifting a little.
 //! `table_lookup`: see its function; `table_lookup/s1002_uic60_241x21/tread` is a lookup in
@@ -87,7 +87,7 @@ fn hertz_bench(c: &mut Criterion) {
         b.iter(|| {
             k = k.wrapping_add(1);
             let d = 9.3e-5 * (1.0 + 0.1 * (k as f64 * 1e-3).sin());
-            black_box(shape.contact_from_approach(black_box(d), &mat).unwrap())
+            black_box(shape.contact_from_penetration(black_box(d), &mat).unwrap())
         })
     });
     g.finish();

@@ -180,7 +180,7 @@ def main(argv=None) -> int:
         f"max |dz| = {np.max(np.abs(h.z - o.z)) * 1e3:.4f} mm",
         f"wall time: online / hybrid = {o.stats['wall_time'] / h.stats['wall_time']:.1f}x; "
         f"hybrid runs {args.t_end / h.stats['wall_time']:.0f}x faster than real time",
-        "(pen = indentation the mode used; true ovl = deepest overlap of the surfaces found by "
+        "(pen = penetration the mode used; true ovl = deepest overlap of the surfaces found by "
         "the full on-line search at the recorded states; m = mm)",
     ]
     text = "\n".join(lines)

@@ -503,6 +503,7 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
     fb = dict(a=6e-3, b=4e-3, xi=1e-3, eta=0.0, phi=0.0, normal_force=1e5, mu=0.3, nx=4, ny=4)
     SPEC = {  # noqa: N806
         "hertz": dict(A=1.0, B=5.0, normal_force=1e5),
+        "hertz_from_penetration": dict(A=1.0, B=5.0, penetration=1e-4),
         "hertz_from_approach": dict(A=1.0, B=5.0, approach=1e-4),
         "relative_curvatures": dict(rolling_radius=0.46, contact_angle=0.05,
                                     curvature_wheel=0.0, curvature_rail=3.0),

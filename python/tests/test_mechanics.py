@@ -18,12 +18,24 @@ def test_hertz_contact_vector():
     hz = wr.hertz(A=0.8464, B=2.406, normal_force=82e3, young=209.92e9, poisson=0.28)
     assert hz.a == pytest.approx(8.000e-3, rel=1e-3)
     assert hz.b == pytest.approx(4.000e-3, rel=1e-3)
-    assert hz.approach == pytest.approx(9.266e-5, rel=1e-3)
+    assert hz.penetration == pytest.approx(9.266e-5, rel=1e-3)
     assert hz.p_max == pytest.approx(1223e6, rel=1e-3)
-    assert hz.stiffness == pytest.approx(9.19e10, rel=1e-3)
-    assert hz.stiffness * hz.approach**1.5 == pytest.approx(82e3, rel=1e-12)
-    back = wr.hertz_from_approach(A=0.8464, B=2.406, approach=hz.approach)
+    assert hz.hertz_constant == pytest.approx(9.19e10, rel=1e-3)
+    assert hz.hertz_constant * hz.penetration**1.5 == pytest.approx(82e3, rel=1e-12)
+    back = wr.hertz_from_penetration(A=0.8464, B=2.406, penetration=hz.penetration)
     assert back.normal_force == pytest.approx(82e3, rel=1e-12)
+
+
+def test_hertz_design_names_are_aliases():
+    # DESIGN.md names kept for outside callers: approach = penetration, stiffness =
+    # hertz_constant, hertz_from_approach = hertz_from_penetration
+    hz = wr.hertz(A=0.8464, B=2.406, normal_force=82e3)
+    assert hz.approach == hz.penetration and hz.stiffness == hz.hertz_constant
+    by_p = wr.hertz_from_penetration(0.8464, 2.406, penetration=9e-5)
+    by_a = wr.hertz_from_approach(0.8464, 2.406, approach=9e-5)
+    assert (by_a.normal_force, by_a.a, by_a.b) == (by_p.normal_force, by_p.a, by_p.b)
+    with pytest.raises(wr.OutOfRangeError, match="penetration"):
+        wr.hertz_from_approach(0.8464, 2.406, approach=1.0)
 
 
 def test_hertz_circle_closed_form():
@@ -32,7 +44,7 @@ def test_hertz_circle_closed_form():
     hz = wr.hertz(A=2.0, B=2.0, normal_force=50e3)
     a = (3 * 50e3 / (4 * es * 4.0)) ** (1 / 3)
     assert hz.a == pytest.approx(a, rel=1e-12) and hz.b == pytest.approx(a, rel=1e-12)
-    assert hz.approach == pytest.approx(a * a * 4.0, rel=1e-12)
+    assert hz.penetration == pytest.approx(a * a * 4.0, rel=1e-12)
 
 
 def test_relative_curvatures_and_errors():

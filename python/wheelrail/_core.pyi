@@ -289,6 +289,7 @@ class ParametricRail:
 __all__ += [
     "HertzContact",
     "hertz",
+    "hertz_from_penetration",
     "hertz_from_approach",
     "relative_curvatures",
     "kalker_coefficients",
@@ -311,13 +312,15 @@ class HertzContact:
     @property
     def b(self) -> float: ...  # semi-axis in the lateral direction [m]
     @property
-    def approach(self) -> float: ...  # indentation delta [m]
+    def penetration(self) -> float: ...  # penetration delta [m] (+ overlap)
+    @property
+    def approach(self) -> float: ...  # alias of penetration (DESIGN.md name) [m]
     @property
     def normal_force(self) -> float: ...  # [N]
     @property
-    def stiffness(self) -> float: ...  # Hertz constant K, N = K delta^1.5 [N/m^1.5]
+    def stiffness(self) -> float: ...  # alias of hertz_constant [N/m^1.5]
     @property
-    def hertz_constant(self) -> float: ...  # same as stiffness [N/m^1.5]
+    def hertz_constant(self) -> float: ...  # Hertz constant K, N = K delta^1.5 [N/m^1.5]
     @property
     def tangent_stiffness(self) -> float: ...  # dN/d delta [N/m]
     @property
@@ -334,10 +337,15 @@ def hertz(
 ) -> HertzContact:
     """Hertz contact; A, B: Johnson's relative curvatures (gap A x^2 + B y^2) [1/m]."""
 
+def hertz_from_penetration(
+    A: float, B: float, penetration: float, young: float = 209.92e9, poisson: float = 0.28
+) -> HertzContact:
+    """Hertz contact at penetration delta [m] (+ overlap); delta <= 0 gives a zero patch."""
+
 def hertz_from_approach(
     A: float, B: float, approach: float, young: float = 209.92e9, poisson: float = 0.28
 ) -> HertzContact:
-    """Hertz contact at approach delta [m]; delta <= 0 gives a zero patch."""
+    """The DESIGN.md name of hertz_from_penetration (same function; approach = penetration)."""
 
 def relative_curvatures(
     rolling_radius: float, contact_angle: float, curvature_wheel: float, curvature_rail: float

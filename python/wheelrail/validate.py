@@ -405,7 +405,7 @@ MATERIAL: Dict[str, Any] = {"G": 82e9, "nu": 0.28, "E": 209.92e9}
 
 #: test_vectors.md, "Hertz contact": CONTACT fastsim.inp case 1 and its reference output.
 REF_HERTZ: Dict[str, Any] = {"A": 0.8464, "B": 2.406, "N": 82e3, "a": 8.000e-3, "b": 4.000e-3,
-             "approach": 9.266e-5, "p_max": 1223e6, "K": 9.19e10, "rel_tol": 1e-3}
+             "penetration": 9.266e-5, "p_max": 1223e6, "K": 9.19e10, "rel_tol": 1e-3}
 
 #: test_vectors.md, "FASTSIM on a Hertzian ellipse": CONTACT fastsim.inp cases 5 and 6.
 REF_FASTSIM: Dict[str, Any] = {"a": 8e-3, "b": 4e-3, "N": 82e3, "mu": 0.3, "xi": 0.0, "eta": -6.25e-4,
@@ -481,9 +481,9 @@ def case_hertz(ctx: Context) -> CaseResult:
     res.rows += [
         close("semi-axis a (rolling direction)", h.a, r["a"], "mm", rel_tol=tol, diff_unit="um"),
         close("semi-axis b (lateral)", h.b, r["b"], "mm", rel_tol=tol, diff_unit="um"),
-        close("approach δ", h.approach, r["approach"], "mm", rel_tol=tol, diff_unit="um"),
+        close("penetration δ", h.penetration, r["penetration"], "mm", rel_tol=tol, diff_unit="um"),
         close("peak pressure p_max", h.p_max, r["p_max"], "MPa", rel_tol=tol),
-        close("Hertz constant K = N/δ^1.5", h.stiffness, r["K"], "N/m^1.5", rel_tol=tol),
+        close("Hertz constant K = N/δ^1.5", h.hertz_constant, r["K"], "N/m^1.5", rel_tol=tol),
     ]
     # Circle limit A = B (Johnson ch. 4): a^3 = 3N / (4 E* (A+B)), delta = a^2 (A+B).
     estar = MATERIAL["E"] / (2.0 * (1.0 - MATERIAL["nu"] ** 2))
@@ -493,7 +493,7 @@ def case_hertz(ctx: Context) -> CaseResult:
     res.rows += [
         close("circle A = B = 1 1/m, N = 10 kN: radius a", hc.a, a_ref, "mm", rel_tol=1e-9,
               diff_unit="nm"),
-        close("circle: approach δ = a²(A+B)", hc.approach, a_ref**2 * 2.0 * c, "mm",
+        close("circle: penetration δ = a²(A+B)", hc.penetration, a_ref**2 * 2.0 * c, "mm",
               rel_tol=1e-9, diff_unit="nm"),
         close("circle: b = a", hc.b, a_ref, "mm", rel_tol=1e-9, diff_unit="nm"),
     ]
@@ -1200,7 +1200,7 @@ def case_manchester_consistency(ctx: Context) -> CaseResult:
               ref_text="0 (rigid solver)"),
         flag("on-line search: one contact point per wheel at every shift", counts),
     ]
-    # The rigid pose lowered by d: to first order the indentation is d times the vertical
+    # The rigid pose lowered by d: to first order the penetration is d times the vertical
     # component of the contact normal (Eq. 6); the rest is second order in d.
     d, worst_rel, where = 10e-6, 0.0, ""
     for i, y in enumerate(ys):
@@ -1576,7 +1576,7 @@ def case_flange_climb_modes(ctx: Context) -> CaseResult:
     res.rows.append(info("hybrid: samples with exactly one wheel on-line", float(one.sum()),
                          note=f"both on-line: {int(both.sum())} of {len(h.t)}"))
     ok = np.isfinite(h.penetration[:, 1])
-    res.rows.append(close("hybrid: max |indentation used − true overlap|, left wheel",
+    res.rows.append(close("hybrid: max |penetration used − true overlap|, left wheel",
                           float(np.max(np.abs(h.penetration[ok, 1] - h.true_penetration[ok, 1]))),
                           0.0, "um", abs_tol=1e-6, ref_text="0"))
     res.notes.append(
@@ -1629,10 +1629,10 @@ def case_flange_climb(ctx: Context) -> CaseResult:
     ff = np.nan_to_num(f.contact_angle[:, 1], nan=0.0) > math.radians(5.0)
     okf = ff & np.isfinite(f.penetration[:, 1])
     err = float(np.max(f.penetration[okf, 1] - f.true_penetration[okf, 1])) if okf.any() else float("nan")
-    res.rows.append(within("offline: max (indentation used − true overlap) in flange contact",
+    res.rows.append(within("offline: max (penetration used − true overlap) in flange contact",
                            err, 0.05e-3, None, "mm",
                            ref_text="wrong flange contact (Fig. 9): ≥ 0.05 mm",
-                           tol_text="≥ 0.05 mm (the static tread indentation)"))
+                           tol_text="≥ 0.05 mm (the static tread penetration)"))
     unseen = ~np.isfinite(f.penetration[:, 1]) | (f.n_contacts[:, 1] == 0)
     hidden = float(np.max(f.true_penetration[unseen, 1])) if unseen.any() else 0.0
     t_hidden = float(f.t[unseen][int(np.argmax(f.true_penetration[unseen, 1]))]) if unseen.any() else float("nan")
@@ -1680,7 +1680,7 @@ def case_flange_climb(ctx: Context) -> CaseResult:
     if not fig9_row.passed:
         bad.append(
             "the offline-only run fails, as in the paper, but differently: in flange contact its "
-            f"table-based indentation is up to {err * 1e3:.2f} mm larger than the true overlap, "
+            f"table-based penetration is up to {err * 1e3:.2f} mm larger than the true overlap, "
             "the excess normal force throws the wheelset up and back toward the track centre, "
             f"and at 0.13 s its wheel is {'off the rail' if f.true_penetration[i13, 1] <= 0 else 'barely in contact'} "
             f"(true overlap {f.true_penetration[i13, 1] * 1e3:.2f} mm) instead of sunk into it. "
@@ -1701,7 +1701,7 @@ def case_flange_climb(ctx: Context) -> CaseResult:
             ax[1, 0].plot(r.t, r.z * 1e3, color=c, ls=ls, label=mode)
             ax[0, 1].plot(r.t, np.degrees(r.contact_angle[:, 1]), color=c, ls=ls, lw=0.8,
                           label=mode)
-        ax[1, 1].plot(f.t, f.penetration[:, 1] * 1e3, "C3", lw=0.8, label="offline: indentation used")
+        ax[1, 1].plot(f.t, f.penetration[:, 1] * 1e3, "C3", lw=0.8, label="offline: penetration used")
         ax[1, 1].plot(f.t, f.true_penetration[:, 1] * 1e3, "k", lw=0.8, label="offline: true overlap")
         ax[1, 1].plot(h.t, h.true_penetration[:, 1] * 1e3, "C0", lw=0.8, alpha=0.6,
                       label="hybrid: true overlap")
@@ -1728,7 +1728,7 @@ def case_flange_climb(ctx: Context) -> CaseResult:
 
 TV = "test_vectors.md"
 CASES: List[Case] = [
-    Case("hertz", "Hertz contact: semi-axes, approach, peak pressure", "Contact mechanics",
+    Case("hertz", "Hertz contact: semi-axes, penetration, peak pressure", "Contact mechanics",
          "CONTACT `fastsim.inp` case 1 reference output (test_vectors.md); Johnson, Contact "
          "Mechanics, ch. 4 (circle limit)", case_hertz, quick=True),
     Case("kalker_contact", "Kalker coefficients at a/b = 2, ν = 0.28", "Contact mechanics",

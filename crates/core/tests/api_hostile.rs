@@ -249,14 +249,14 @@ proptest! {
 
     #[test]
     fn hertz_and_curvatures(a in hostile(), b in hostile(), n in hostile(), e in hostile(), nu in hostile(),
-                            r in hostile(), d in hostile(), kw in hostile(), kr in hostile(), app in hostile()) {
+                            r in hostile(), d in hostile(), kw in hostile(), kr in hostile(), pen in hostile()) {
         check(&relative_curvatures(r, d, kw, kr))?;
         let m = Material::new(e, nu);
         check(&m)?;
         let m = m.unwrap_or_default();
         check(&hertz(a, b, n, &m))?;
         if let Ok(shape) = HertzShape::new(a, b) {
-            check(&shape.contact_from_approach(app, &m))?;
+            check(&shape.contact_from_penetration(pen, &m))?;
             check(&shape.contact_from_force(n, &m))?;
             prop_assert!(shape.hertz_constant(&m).is_finite());
         }

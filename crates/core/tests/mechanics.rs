@@ -56,7 +56,11 @@ fn hertz_contact_vector() {
     let c = hertz(0.8464, 2.406, 82e3, &steel).unwrap();
     assert!(rel(c.a, 8.000e-3) < 1e-3, "a = {}", c.a);
     assert!(rel(c.b, 4.000e-3) < 1e-3, "b = {}", c.b);
-    assert!(rel(c.approach, 9.266e-5) < 1e-3, "delta = {}", c.approach);
+    assert!(
+        rel(c.penetration, 9.266e-5) < 1e-3,
+        "delta = {}",
+        c.penetration
+    );
     assert!(rel(c.p_max, 1223e6) < 1e-3, "p_max = {}", c.p_max);
     assert!(
         rel(c.hertz_constant, 9.19e10) < 1e-3,
@@ -64,7 +68,7 @@ fn hertz_contact_vector() {
         c.hertz_constant
     );
     // the Hertz law itself: N = K delta^1.5
-    assert!(rel(c.hertz_constant * c.approach.powf(1.5), 82e3) < 1e-12);
+    assert!(rel(c.hertz_constant * c.penetration.powf(1.5), 82e3) < 1e-12);
 }
 
 #[test]
@@ -82,7 +86,7 @@ fn hertz_circle_closed_form() {
             c.b,
             a
         );
-        assert!(rel(c.approach, a * a * 2.0 * curv) < 1e-13);
+        assert!(rel(c.penetration, a * a * 2.0 * curv) < 1e-13);
         assert!(rel(c.p_max, 3.0 * n / (2.0 * PI * a * a)) < 1e-13);
     }
 }
@@ -129,10 +133,12 @@ fn hertz_elongated_closed_form() {
     let delta = 3.0 * n * k / (2.0 * PI * a * es);
     assert!(rel(c.a / c.b, 20.0) < 1e-10, "a/b = {}", c.a / c.b);
     assert!(rel(c.a, a) < 1e-9 && rel(c.b, a * g) < 1e-9);
-    assert!(rel(c.approach, delta) < 1e-9);
+    assert!(rel(c.penetration, delta) < 1e-9);
     // and rotated by 90 degrees: the long axis turns lateral
     let r = hertz(a_curv * 117.645_656_907_584, a_curv, n, &mat).unwrap();
-    assert!(rel(r.b, c.a) < 1e-12 && rel(r.a, c.b) < 1e-12 && rel(r.approach, c.approach) < 1e-12);
+    assert!(
+        rel(r.b, c.a) < 1e-12 && rel(r.a, c.b) < 1e-12 && rel(r.penetration, c.penetration) < 1e-12
+    );
 }
 
 #[test]
@@ -190,18 +196,18 @@ fn hertz_shape_solve_is_robust() {
             let back = (s.ellip_e / (g * g) - s.ellip_k) / (s.ellip_k - s.ellip_e);
             assert!(rel(back, ratio) < 1e-11, "ratio {ratio}: back {back}");
         }
-        // the two scalings agree: approach -> N -> same patch
+        // the two scalings agree: penetration -> N -> same patch
         let by_n = s.contact_from_force(70e3, &mat).unwrap();
-        let by_d = s.contact_from_approach(by_n.approach, &mat).unwrap();
+        let by_d = s.contact_from_penetration(by_n.penetration, &mat).unwrap();
         assert!(rel(by_d.normal_force, 70e3) < 1e-12 && rel(by_d.a, by_n.a) < 1e-12);
         ratio *= 1.7;
     }
     // separation and zero load give a zero patch, not NaN
     let s = HertzShape::new(0.8, 2.4).unwrap();
-    let z = s.contact_from_approach(-1e-6, &mat).unwrap();
+    let z = s.contact_from_penetration(-1e-6, &mat).unwrap();
     assert_eq!((z.normal_force, z.a, z.b, z.p_max), (0.0, 0.0, 0.0, 0.0));
     let z = s.contact_from_force(0.0, &mat).unwrap();
-    assert_eq!((z.a, z.approach, z.p_max), (0.0, 0.0, 0.0));
+    assert_eq!((z.a, z.penetration, z.p_max), (0.0, 0.0, 0.0));
 }
 
 #[test]

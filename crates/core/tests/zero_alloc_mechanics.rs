@@ -48,9 +48,9 @@ fn hertz_and_normal_force_do_not_allocate() {
             let c = hertz(a, b * (1.0 + 0.5 * t.cos()), 60e3, &mat).unwrap();
             let s = HertzShape::new(a, b).unwrap();
             let d = s
-                .contact_from_approach(1e-4 * (1.0 + t.sin()), &mat)
+                .contact_from_penetration(1e-4 * (1.0 + t.sin()), &mat)
                 .unwrap();
-            let f = law.eval(d.hertz_constant, d.approach, 0.01).unwrap();
+            let f = law.eval(d.hertz_constant, d.penetration, 0.01).unwrap();
             let kc = kalker_coefficients(c.a / c.b, 0.28).unwrap();
             acc += c.a + d.b + f.force + kc.c23;
         }

@@ -39,17 +39,22 @@ impl PyHertzContact {
     fn b(&self) -> f64 {
         self.contact.b
     }
-    /// Approach (indentation) delta \[m\].
+    /// Penetration delta of the two bodies \[m\] (+ overlap).
+    #[getter]
+    fn penetration(&self) -> f64 {
+        self.contact.penetration
+    }
+    /// Alias of penetration (DESIGN.md name) \[m\].
     #[getter]
     fn approach(&self) -> f64 {
-        self.contact.approach
+        self.contact.penetration
     }
     /// Normal force N \[N\].
     #[getter]
     fn normal_force(&self) -> f64 {
         self.contact.normal_force
     }
-    /// Hertz constant K of N = K delta^1.5 [N/m^1.5] (same as `hertz_constant`).
+    /// Alias of hertz_constant: K of N = K delta^1.5 [N/m^1.5].
     #[getter]
     fn stiffness(&self) -> f64 {
         self.contact.hertz_constant
@@ -87,8 +92,8 @@ impl PyHertzContact {
     fn __repr__(&self) -> String {
         let c = &self.contact;
         format!(
-            "HertzContact(a={:.6e}, b={:.6e}, approach={:.6e}, normal_force={:.6e}, stiffness={:.6e}, p_max={:.6e})",
-            c.a, c.b, c.approach, c.normal_force, c.hertz_constant, c.p_max
+            "HertzContact(a={:.6e}, b={:.6e}, penetration={:.6e}, normal_force={:.6e}, hertz_constant={:.6e}, p_max={:.6e})",
+            c.a, c.b, c.penetration, c.normal_force, c.hertz_constant, c.p_max
         )
     }
 }
@@ -116,7 +121,27 @@ fn hertz(A: f64, B: f64, normal_force: f64, young: f64, poisson: f64) -> PyResul
     Ok(PyHertzContact { contact, shape })
 }
 
-/// Hertz contact at a given approach delta \[m\] (<= 0: apart, zero patch).
+/// Hertz contact at a given penetration delta \[m\] (+ overlap; <= 0: apart, zero patch).
+#[wheelrail_py_macros::guarded]
+#[pyfunction]
+#[pyo3(signature = (A, B, penetration, young = 209.92e9, poisson = 0.28))]
+#[allow(non_snake_case)]
+fn hertz_from_penetration(
+    A: f64,
+    B: f64,
+    penetration: f64,
+    young: f64,
+    poisson: f64,
+) -> PyResult<PyHertzContact> {
+    let (shape, mat) = shape_and_material(A, B, young, poisson)?;
+    let contact = shape
+        .contact_from_penetration(penetration, &mat)
+        .map_err(PyWrError::from)?;
+    Ok(PyHertzContact { contact, shape })
+}
+
+/// The DESIGN.md name of `hertz_from_penetration` (same function; `approach` is the
+/// penetration delta \[m\]).
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (A, B, approach, young = 209.92e9, poisson = 0.28))]
@@ -128,11 +153,7 @@ fn hertz_from_approach(
     young: f64,
     poisson: f64,
 ) -> PyResult<PyHertzContact> {
-    let (shape, mat) = shape_and_material(A, B, young, poisson)?;
-    let contact = shape
-        .contact_from_approach(approach, &mat)
-        .map_err(PyWrError::from)?;
-    Ok(PyHertzContact { contact, shape })
+    hertz_from_penetration(A, B, approach, young, poisson)
 }
 
 /// Relative curvatures (A, B) [1/m] from rolling radius, contact angle and profile curvatures.
@@ -581,6 +602,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCreepForces>()?;
     m.add_class::<PyFastsimMaps>()?;
     m.add_function(wrap_pyfunction!(hertz, m)?)?;
+    m.add_function(wrap_pyfunction!(hertz_from_penetration, m)?)?;
     m.add_function(wrap_pyfunction!(hertz_from_approach, m)?)?;
     m.add_function(wrap_pyfunction!(relative_curvatures, m)?)?;
     m.add_function(wrap_pyfunction!(kalker_coefficients, m)?)?;

@@ -134,8 +134,8 @@ fn hybrid_climbs_the_flange_after_the_jump() {
 }
 
 #[test]
-fn offline_misjudges_the_flange_indentation() {
-    // The table's rigid contact points, used with Hertz at the flange, give an indentation
+fn offline_misjudges_the_flange_penetration() {
+    // The table's rigid contact points, used with Hertz at the flange, give a penetration
     // unrelated to the true overlap of the surfaces (Sec. 3.2-3.3 and Fig. 9 of the paper):
     // here it exceeds 1 mm while the on-line modes never see more than 0.35 mm.
     let [online, offline, hybrid] = runs();
@@ -150,7 +150,7 @@ fn offline_misjudges_the_flange_indentation() {
     );
     assert!(pen(offline) > 1e-3);
     assert!(pen(online) < 0.35e-3 && pen(hybrid) < 0.35e-3);
-    // in the on-line modes the indentation is the true overlap
+    // in the on-line modes the penetration is the true overlap
     assert!((true_pen(online) - pen(online)).abs() < 1e-6);
     // the offline trajectory departs from the on-line one
     let dz = max_of((0..online.len()).map(|i| (online.z[i] - offline.z[i]).abs()));

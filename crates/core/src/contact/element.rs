@@ -7,8 +7,8 @@
 //! # Table points
 //! The table was made at x = 0 for the rigid pose (z, roll) of each (y, yaw); its surface
 //! parameters are used at the actual pose (x, y, z, roll, yaw), the longitudinal rail
-//! coordinate shifted by x. The indentation at them is Eq. 6 evaluated there, so on the tread,
-//! where the contact point hardly moves with the small elastic approach, it equals the
+//! coordinate shifted by x. The penetration at them is Eq. 6 evaluated there, so on the tread,
+//! where the contact point hardly moves with the small elastic penetration, it equals the
 //! on-line value to second order in the point's shift. The other quantities at the point
 //! (rolling radius, contact angle, curvatures) are off by first order in that shift; the
 //! hybrid mode therefore corrects the table's tread point by Newton on Eq. 5 at the actual

@@ -7,7 +7,7 @@
 //!                          │
 //!                    contact points in overlap, per wheel
 //!                          │
-//!                    patch: creepages -> indentation rate -> Hertz -> normal law -> creep
+//!                    patch: creepages -> penetration rate -> Hertz -> normal law -> creep
 //!                          │
 //!                    ContactForces: patches, on-line flags, total force and moment
 //! ```

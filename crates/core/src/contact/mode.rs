@@ -13,7 +13,7 @@ pub enum ContactMode {
     /// On-line search every evaluation: nodal detection of every contact (tread and flange)
     /// refined by Newton (Sugiyama & Suda 2009, Sec. 3.1).
     Online,
-    /// Contact table only: points from the rigid table, indentation by Eq. 6 at the table's
+    /// Contact table only: points from the rigid table, penetration by Eq. 6 at the table's
     /// surface parameters, Hertz force (the classic method; Sec. 3.2).
     Offline,
     /// The paper's method (Sec. 3.3): the table on the tread; the Newton search seeded by the

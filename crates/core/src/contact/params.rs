@@ -21,7 +21,7 @@ pub struct HybridParams {
     /// \[m\] (default: `0.5e-3`).
     pub second_gap_threshold: f64,
     /// Largest vertical offset of a wheel's contact from the table's rigid pose before the
-    /// search goes on-line \[m\] (default: `0.3e-3`, several static indentations): beyond it the
+    /// search goes on-line \[m\] (default: `0.3e-3`, several static penetrations): beyond it the
     /// wheel is in the air or the pose is not one the table's points belong to. Not in the
     /// paper, whose rule is the angle and second-point test.
     /// Applied per wheel: a wheel whose own contact is off the rigid pose goes on-line.

@@ -3,7 +3,7 @@
 //!
 //! 1. **creepages** ξ, η, φ from the wheelset's velocities (Eq. 3, [`creepages`]), with the
 //!    rolling speed V = |vx| (at least 0.01 m/s) as reference;
-//! 2. **indentation rate** $\dot\delta = -\mathbf n\cdot\dot{\mathbf r}^w_P$ of the wheel's
+//! 2. **penetration rate** $\dot\delta = -\mathbf n\cdot\dot{\mathbf r}^w_P$ of the wheel's
 //!    material point at the patch centre (the rail is fixed);
 //! 3. **Hertz**: relative curvatures A, B from the rolling radius, contact angle and profile
 //!    curvatures ([`limited_curvatures`]), the Hertz constant K, the normal force
@@ -12,7 +12,7 @@
 //!
 //! and the force $N\mathbf n + F_x\mathbf t_x + F_y\mathbf t_y$ (track frame) with the spin
 //! moment $M_z\mathbf n$, acting on the wheel at the patch centre, the point half the
-//! indentation below the wheel's contact point.
+//! penetration below the wheel's contact point.
 //!
 //! # Curvatures
 //! [`limited_curvatures`]: the relative curvatures of Hertz (A, B) are those of
@@ -141,7 +141,7 @@ impl PatchModel {
         let p = point;
         let speed = velocity.linear[0].abs().max(MIN_CREEP_SPEED);
         let cr = creepages(frame, yaw, velocity, p, speed)?;
-        // indentation rate: the wheel material point moves into the rail along -n
+        // penetration rate: the wheel material point moves into the rail along -n
         let n = Vector3::from(p.normal);
         let at = Vector3::from(p.position) - n * (0.5 * p.penetration);
         let omega = velocity.angular(frame, yaw);

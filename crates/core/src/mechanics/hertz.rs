@@ -30,7 +30,7 @@
 //! $$\frac{A_2}{A_1} = \frac{E/(1-e^2) - K}{K - E},\qquad
 //!   c^3 = \frac{3 N (K - E)}{2\pi A_1 E^* e^2},\qquad
 //!   \delta = \frac{3 N K}{2 \pi c E^*},\qquad p_{max} = \frac{3N}{2\pi a b},$$
-//! $E^* = E / (2 (1-\nu^2))$ for two bodies of the same material. The approach obeys
+//! $E^* = E / (2 (1-\nu^2))$ for two bodies of the same material. The penetration δ obeys
 //! $N = K_H \delta^{3/2}$ (Sugiyama & Suda 2009, Eq. 7) with the **Hertz constant** $K_H$.
 //!
 //! No table of Hertz's m, n coefficients is used: the equation for g is solved to 1e-13.
@@ -292,7 +292,7 @@ pub(crate) fn elliptic(g: f64) -> Elliptic {
 ///
 /// Build once per contact point with [`HertzShape::new`], then scale with
 /// [`contact_from_force`](Self::contact_from_force) or
-/// [`contact_from_approach`](Self::contact_from_approach). No heap allocation.
+/// [`contact_from_penetration`](Self::contact_from_penetration). No heap allocation.
 ///
 /// ```
 /// use wheelrail_core::{HertzShape, Material};
@@ -319,8 +319,8 @@ pub struct HertzShape {
     pub evaluations: u32,
     /// Major semi-axis per (N/E*)^(1/3) [m^(1/3)].
     major_coef: f64,
-    /// Approach per (N/E*)^(2/3) [m^(-1/3)].
-    approach_coef: f64,
+    /// Penetration per (N/E*)^(2/3) [m^(-1/3)].
+    penetration_coef: f64,
 }
 
 /// A Hertzian contact patch under load.
@@ -330,8 +330,8 @@ pub struct HertzContact {
     pub a: f64,
     /// Semi-axis b in the lateral direction y \[m\], e.g. 4e-3.
     pub b: f64,
-    /// Approach (indentation) δ of the two bodies \[m\], e.g. 9.27e-5.
-    pub approach: f64,
+    /// Penetration δ of the two bodies (+ overlap) \[m\], e.g. 9.27e-5.
+    pub penetration: f64,
     /// Normal force N on the wheel \[N\], e.g. 82e3.
     pub normal_force: f64,
     /// Hertz constant K of Eq. 7, N = K δ^1.5 [N/m^1.5], e.g. 9.19e10.
@@ -348,8 +348,8 @@ pub const MIN_CURVATURE: f64 = 1e-6;
 pub const MAX_CURVATURE: f64 = 1e9;
 /// Largest normal force of a Hertz patch \[N\] (a wheel load is about 1e5 N).
 pub const MAX_NORMAL_FORCE: f64 = 1e10;
-/// Largest approach (overlap) of a Hertz patch \[m\].
-pub const MAX_APPROACH: f64 = 0.1;
+/// Largest penetration (overlap) of a Hertz patch \[m\].
+pub const MAX_PENETRATION: f64 = 0.1;
 
 fn ensure_curvature(name: &'static str, value: f64) -> Result<(), ParamError> {
     ensure_param(
@@ -377,7 +377,7 @@ impl HertzShape {
         let target = (a2 / a1).ln();
         let (g, el, evaluations) = solve_axis_ratio(target);
         let major_coef = (3.0 * el.p / (2.0 * std::f64::consts::PI * a1)).cbrt();
-        let approach_coef = 3.0 * el.k / (2.0 * std::f64::consts::PI * major_coef);
+        let penetration_coef = 3.0 * el.k / (2.0 * std::f64::consts::PI * major_coef);
         Ok(HertzShape {
             curvature_x,
             curvature_y,
@@ -387,7 +387,7 @@ impl HertzShape {
             ellip_e: el.e,
             evaluations,
             major_coef,
-            approach_coef,
+            penetration_coef,
         })
     }
 
@@ -407,10 +407,10 @@ impl HertzShape {
 
     /// Hertz constant K (N = K δ^1.5) for this shape and material [N/m^1.5].
     pub fn hertz_constant(&self, material: &Material) -> f64 {
-        material.contact_modulus() / (self.approach_coef * self.approach_coef.sqrt())
+        material.contact_modulus() / (self.penetration_coef * self.penetration_coef.sqrt())
     }
 
-    fn patch(&self, major: f64, normal_force: f64, approach: f64, k: f64) -> HertzContact {
+    fn patch(&self, major: f64, normal_force: f64, penetration: f64, k: f64) -> HertzContact {
         let minor = major * self.axis_ratio;
         let (a, b) = if self.major_along_x {
             (major, minor)
@@ -426,10 +426,10 @@ impl HertzShape {
         HertzContact {
             a,
             b,
-            approach,
+            penetration,
             normal_force,
             hertz_constant: k,
-            tangent_stiffness: 1.5 * k * approach.sqrt(),
+            tangent_stiffness: 1.5 * k * penetration.sqrt(),
             p_max,
         }
     }
@@ -447,36 +447,36 @@ impl HertzShape {
             "a force in [0, 1e10] N",
         )?;
         let s = (normal_force / material.contact_modulus()).cbrt();
-        let approach = self.approach_coef * s * s;
+        let penetration = self.penetration_coef * s * s;
         Ok(self.patch(
             self.major_coef * s,
             normal_force,
-            approach,
+            penetration,
             self.hertz_constant(material),
         ))
     }
 
-    /// The patch at approach δ \[m\]; δ <= 0 means the bodies are apart: zero force and patch.
+    /// The patch at penetration δ \[m\]; δ <= 0 means the bodies are apart: zero force and patch.
     /// This is the simulation's path δ -> N = K δ^1.5 -> a, b. No allocation.
-    pub fn contact_from_approach(
+    pub fn contact_from_penetration(
         &self,
-        approach: f64,
+        penetration: f64,
         material: &Material,
     ) -> Result<HertzContact> {
         ensure_param(
-            approach.is_finite() && approach <= MAX_APPROACH,
-            "approach",
-            approach,
-            "a finite approach <= 0.1 m (<= 0: no contact)",
+            penetration.is_finite() && penetration <= MAX_PENETRATION,
+            "penetration",
+            penetration,
+            "a finite penetration <= 0.1 m (<= 0: no contact)",
         )?;
         let k = self.hertz_constant(material);
-        if approach <= 0.0 {
+        if penetration <= 0.0 {
             return Ok(self.patch(0.0, 0.0, 0.0, k));
         }
-        // (N/E*)^(1/3) = sqrt(δ / approach_coef)
-        let s = (approach / self.approach_coef).sqrt();
-        let normal_force = k * approach * approach.sqrt();
-        Ok(self.patch(self.major_coef * s, normal_force, approach, k))
+        // (N/E*)^(1/3) = sqrt(δ / penetration_coef)
+        let s = (penetration / self.penetration_coef).sqrt();
+        let normal_force = k * penetration * penetration.sqrt();
+        Ok(self.patch(self.major_coef * s, normal_force, penetration, k))
     }
 }
 
@@ -574,7 +574,7 @@ fn solve_axis_ratio(target: f64) -> (f64, Elliptic, u32) {
 /// use wheelrail_core::{hertz, Material};
 /// let c = hertz(0.8464, 2.406, 82e3, &Material::steel()).unwrap();
 /// assert!((c.p_max / 1223e6 - 1.0).abs() < 1e-3);   // CONTACT fastsim.inp case 1
-/// assert!((c.approach / 9.266e-5 - 1.0).abs() < 1e-3);
+/// assert!((c.penetration / 9.266e-5 - 1.0).abs() < 1e-3);
 /// ```
 pub fn hertz(
     curvature_x: f64,

@@ -5,7 +5,7 @@
 //! reported as the **magnitude of the compressive normal force on the wheel** (pushing it away
 //! from the rail along the contact normal), so
 //! $$N = \max\bigl(0,\; K\delta^{3/2} + D(\delta)\,\dot\delta\bigr)\quad (\delta > 0),\qquad N = 0\quad(\delta \le 0),$$
-//! with δ the approach (penetration, + overlap) and K the Hertz constant of
+//! with δ the penetration (+ overlap) and K the Hertz constant of
 //! [`HertzShape::hertz_constant`](crate::HertzShape::hertz_constant).
 //! The force is never negative (no adhesion: when the damping term would pull, the bodies
 //! separate with zero force) and is zero when the bodies are apart.
@@ -127,7 +127,7 @@ pub struct NormalForce {
     /// Normal force N on the wheel \[N\], >= 0.
     pub force: f64,
     /// ∂N/∂δ [N/m] (0 where the force is clipped to 0).
-    pub d_approach: f64,
+    pub d_penetration: f64,
     /// ∂N/∂(dδ/dt) [N s/m] (0 where the force is clipped to 0).
     pub d_rate: f64,
 }
@@ -144,32 +144,32 @@ impl NormalForceLaw {
         self.damping
     }
 
-    /// N(δ, dδ/dt) for Hertz constant K [N/m^1.5] (> 0), approach δ \[m\] (+ overlap) and
-    /// approach rate dδ/dt [m/s] (+ closing). No allocation.
+    /// N(δ, dδ/dt) for Hertz constant K [N/m^1.5] (> 0), penetration δ \[m\] (+ overlap) and
+    /// penetration rate dδ/dt [m/s] (+ closing). No allocation.
     pub fn eval(
         &self,
         hertz_constant: f64,
-        approach: f64,
-        approach_rate: f64,
+        penetration: f64,
+        penetration_rate: f64,
     ) -> Result<NormalForce> {
         ensure_positive("hertz_constant", hertz_constant)?;
-        ensure_finite("approach", approach)?;
-        ensure_finite("approach_rate", approach_rate)?;
-        if approach <= 0.0 {
+        ensure_finite("penetration", penetration)?;
+        ensure_finite("penetration_rate", penetration_rate)?;
+        if penetration <= 0.0 {
             return Ok(NormalForce::default());
         }
-        let sq = approach.sqrt();
-        let elastic = hertz_constant * approach * sq;
+        let sq = penetration.sqrt();
+        let elastic = hertz_constant * penetration * sq;
         let d_elastic = 1.5 * hertz_constant * sq;
-        let (force, d_approach, d_rate) = match self.damping {
+        let (force, d_penetration, d_rate) = match self.damping {
             Damping::None => (elastic, d_elastic, 0.0),
             Damping::Constant { coefficient } => (
-                elastic + coefficient * approach_rate,
+                elastic + coefficient * penetration_rate,
                 d_elastic,
                 coefficient,
             ),
             Damping::HuntCrossley { factor } => {
-                let m = 1.0 + factor * approach_rate;
+                let m = 1.0 + factor * penetration_rate;
                 (elastic * m, d_elastic * m, elastic * factor)
             }
         };
@@ -178,14 +178,14 @@ impl NormalForceLaw {
         }
         // huge (but finite) inputs can overflow the products: an error, never an inf force
         ensure_param(
-            force.is_finite() && d_approach.is_finite() && d_rate.is_finite(),
+            force.is_finite() && d_penetration.is_finite() && d_rate.is_finite(),
             "normal force",
             force,
-            "a finite force: hertz_constant, approach and approach_rate are too large together",
+            "a finite force: hertz_constant, penetration and penetration_rate are too large together",
         )?;
         Ok(NormalForce {
             force,
-            d_approach,
+            d_penetration,
             d_rate,
         })
     }
@@ -272,7 +272,7 @@ mod tests {
         let h = 1e-9;
         let fd = (hc.eval(k, d + h, 0.1).unwrap().force - hc.eval(k, d - h, 0.1).unwrap().force)
             / (2.0 * h);
-        assert!((f0.d_approach / fd - 1.0).abs() < 1e-6);
+        assert!((f0.d_penetration / fd - 1.0).abs() < 1e-6);
         let fr = (hc.eval(k, d, 0.1 + 1e-6).unwrap().force
             - hc.eval(k, d, 0.1 - 1e-6).unwrap().force)
             / 2e-6;

@@ -108,9 +108,9 @@ fn fastsim_bench(c: &mut Criterion) {
                     b: 4e-3,
                     xi: 2e-4 * t,
                     eta: -6.25e-4 * (1.0 + 0.1 * t),
-                    phi: 0.625,
+                    spin: 0.625,
                     normal_force: 82e3,
-                    mu: 0.3,
+                    friction: 0.3,
                     shear_modulus: 82e9,
                     poisson: 0.28,
                 };

@@ -125,6 +125,20 @@ def test_fastsim_batch_matches_single_and_fills_out():
         wr.fastsim(xi=0.0, eta=0.0, phi=0.0, nx=0, **CASE)
 
 
+def test_fastsim_errors_name_the_keyword_passed():
+    # the core calls them spin and friction; the FASTSIM/Kalker functions keep Kalker's phi
+    # and mu (DESIGN.md), and their errors name those
+    bad_mu = dict(CASE, mu=-0.1)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bmu = -0\.1"):
+        wr.fastsim(xi=0.0, eta=0.0, phi=0.0, **bad_mu)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bmu = -0\.1"):
+        wr.fastsim_maps(xi=0.0, eta=0.0, phi=0.0, **bad_mu)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bphi = "):
+        wr.fastsim_batch(xi=0.0, eta=0.0, phi=np.array([0.0, 1e9]), **CASE)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bphi = "):
+        wr.kalker_linear(a=8e-3, b=4e-3, xi=0.0, eta=0.0, phi=math.inf)
+
+
 def test_fastsim_batch_releases_the_gil():
     # two threads running long batches must both finish; with the GIL held they still would,
     # so this checks only that concurrent use is safe and deterministic

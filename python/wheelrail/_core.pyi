@@ -375,14 +375,19 @@ def kalker_linear(
     a: float, b: float, xi: float, eta: float, phi: float,
     shear_modulus: float = 82e9, poisson: float = 0.28,
 ) -> CreepForces:
-    """Kalker's linear theory (no friction limit)."""
+    """Kalker's linear theory (no friction limit).
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m]."""
 
 def fastsim(
     a: float, b: float, xi: float, eta: float, phi: float, normal_force: float, mu: float,
     shear_modulus: float = 82e9, poisson: float = 0.28, nx: int = 20, ny: int = 20,
     bound: _Bound = "parabolic", flexibility: _Flex = "three", grid: _Grid = "strips",
 ) -> CreepForces:
-    """Kalker's FASTSIM on an a x b Hertzian ellipse (nx elements per strip, ny strips)."""
+    """Kalker's FASTSIM on an a x b Hertzian ellipse (nx elements per strip, ny strips).
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m];
+    normal_force [N]; mu: friction coefficient [-]."""
 
 def fastsim_batch(
     a: float, b: float, xi: _Creepage, eta: _Creepage, phi: _Creepage, normal_force: float,
@@ -391,7 +396,10 @@ def fastsim_batch(
     out: Optional[npt.NDArray[np.float64]] = None,
 ) -> npt.NDArray[np.float64]:
     """FASTSIM over creepage arrays (each float or (n,) float64); returns (n, 3): fx, fy [N], mz [N m].
-    The GIL is released; ``out`` (n, 3) float64 C-contiguous is filled and returned when given."""
+    The GIL is released; ``out`` (n, 3) float64 C-contiguous is filled and returned when given.
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m];
+    normal_force [N]; mu: friction coefficient [-]."""
 
 @final
 class FastsimMaps:
@@ -419,7 +427,10 @@ def fastsim_maps(
     shear_modulus: float = 82e9, poisson: float = 0.28, nx: int = 20, ny: int = 20,
     bound: _Bound = "parabolic", flexibility: _Flex = "three", grid: _Grid = "strips",
 ) -> FastsimMaps:
-    """FASTSIM traction and slip maps for plotting."""
+    """FASTSIM traction and slip maps for plotting.
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m];
+    normal_force [N]; mu: friction coefficient [-]."""
 # --- table ---
 
 __all__ += ["ContactPoint", "RigidContact", "ContactTable", "_synthetic_table"]

@@ -269,10 +269,10 @@ proptest! {
     }
 
     #[test]
-    fn creep_forces(a in hostile(), b in hostile(), xi in hostile(), eta in hostile(), phi in hostile(),
-                    n in hostile(), mu in hostile(), gm in hostile(), nu in hostile(),
+    fn creep_forces(a in hostile(), b in hostile(), xi in hostile(), eta in hostile(), spin in hostile(),
+                    n in hostile(), friction in hostile(), gm in hostile(), nu in hostile(),
                     nx in hostile_size(), ny in hostile_size()) {
-        let input = CreepInput { a, b, xi, eta, phi, normal_force: n, mu, shear_modulus: gm, poisson: nu };
+        let input = CreepInput { a, b, xi, eta, spin, normal_force: n, friction, shear_modulus: gm, poisson: nu };
         check(&kalker_linear(&input))?;
         let p = FastsimParams::new(nx.min(64), ny.min(64));
         let _ = FastsimParams::new(nx, ny);

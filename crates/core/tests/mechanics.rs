@@ -31,15 +31,15 @@ fn shared_data(file: &str) -> PathBuf {
 }
 
 /// CONTACT `fastsim.inp` material and patch (test_vectors.md).
-fn contact_case(xi: f64, eta: f64, phi: f64) -> CreepInput {
+fn contact_case(xi: f64, eta: f64, spin: f64) -> CreepInput {
     CreepInput {
         a: 8e-3,
         b: 4e-3,
         xi,
         eta,
-        phi,
+        spin,
         normal_force: 82e3,
-        mu: 0.3,
+        friction: 0.3,
         shear_modulus: 82e9,
         poisson: 0.28,
     }
@@ -372,13 +372,13 @@ fn fastsim_linear_theory_limit_100x100() {
         f.fy / (g_ab * c.c22 * 1e-6)
     );
     // pure spin: Fy = -G (ab)^1.5 C23 phi, phi sqrt(ab) = 1e-6
-    let phi = 1e-6 / sq;
-    let f = fastsim(&contact_case(0.0, 0.0, phi), &p).unwrap();
-    let want = -g_ab * sq * c.c23 * phi;
+    let spin = 1e-6 / sq;
+    let f = fastsim(&contact_case(0.0, 0.0, spin), &p).unwrap();
+    let want = -g_ab * sq * c.c23 * spin;
     assert!(rel(f.fy, want) < 5e-4, "Fy(spin) {}", f.fy / want);
     // the linear-theory model uses our interpolation of Kalker's table, which agrees with
     // CONTACT's 4-digit C23 to 0.014 % (achieved); bound: half a unit of the 4th digit
-    let lin = kalker_linear(&contact_case(0.0, 0.0, phi)).unwrap();
+    let lin = kalker_linear(&contact_case(0.0, 0.0, spin)).unwrap();
     assert!(rel(lin.fy, want) < 2e-4, "{}", lin.fy / want);
 }
 
@@ -411,9 +411,9 @@ fn fastsim_is_odd() {
                 .unwrap()
                 .with_bound(bound)
                 .with_flexibility(flex);
-            for (xi, eta, phi) in [(1e-3, -2e-3, 0.7), (0.0, 1e-4, 0.0), (5e-3, 0.0, -3.0)] {
-                let f = fastsim(&contact_case(xi, eta, phi), &p).unwrap();
-                let m = fastsim(&contact_case(-xi, -eta, -phi), &p).unwrap();
+            for (xi, eta, spin) in [(1e-3, -2e-3, 0.7), (0.0, 1e-4, 0.0), (5e-3, 0.0, -3.0)] {
+                let f = fastsim(&contact_case(xi, eta, spin), &p).unwrap();
+                let m = fastsim(&contact_case(-xi, -eta, -spin), &p).unwrap();
                 assert_eq!((f.fx, f.fy, f.mz), (-m.fx, -m.fy, -m.mz));
             }
         }
@@ -441,7 +441,7 @@ fn fastsim_zero_load_and_bad_input() {
             ..contact_case(0.0, 0.0, 0.0)
         },
         CreepInput {
-            mu: -0.1,
+            friction: -0.1,
             ..contact_case(0.0, 0.0, 0.0)
         },
         CreepInput {
@@ -541,17 +541,17 @@ proptest! {
     #[test]
     fn fastsim_never_exceeds_friction(
         a in 1e-3f64..2e-2, aob in 0.05f64..20.0, xi in -0.05f64..0.05, eta in -0.05f64..0.05,
-        phi in -20.0f64..20.0, n in 0.0f64..2e5, mu in 0.0f64..0.8, nu in 0.0f64..0.49,
+        spin in -20.0f64..20.0, n in 0.0f64..2e5, friction in 0.0f64..0.8, nu in 0.0f64..0.49,
         nx in 1usize..40, ny in 1usize..40, elliptic in any::<bool>(), single in any::<bool>(),
     ) {
-        let inp = CreepInput { a, b: a / aob, xi, eta, phi, normal_force: n, mu,
+        let inp = CreepInput { a, b: a / aob, xi, eta, spin, normal_force: n, friction,
                                shear_modulus: 82e9, poisson: nu };
         let mut p = FastsimParams::new(nx, ny).unwrap();
         if elliptic { p = p.with_bound(TractionBound::Elliptic); }
         if single { p = p.with_flexibility(Flexibility::Single); }
         let f = fastsim(&inp, &p).unwrap();
         prop_assert!(f.fx.is_finite() && f.fy.is_finite() && f.mz.is_finite());
-        prop_assert!(f.tangential() <= mu * n * (1.0 + 1e-12) + 1e-300, "{} > {}", f.tangential(), mu * n);
+        prop_assert!(f.tangential() <= friction * n * (1.0 + 1e-12) + 1e-300, "{} > {}", f.tangential(), friction * n);
     }
 }
 

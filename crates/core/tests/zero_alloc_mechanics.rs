@@ -28,9 +28,9 @@ fn input(k: u32) -> CreepInput {
         b: 4e-3,
         xi: 1e-3 * t.cos(),
         eta: -6.25e-4,
-        phi: 0.625 * t.sin(),
+        spin: 0.625 * t.sin(),
         normal_force: 82e3,
-        mu: 0.3,
+        friction: 0.3,
         shear_modulus: 82e9,
         poisson: 0.28,
     }

@@ -251,15 +251,35 @@ fn input(
         b,
         xi,
         eta,
-        phi,
+        spin: phi,
         normal_force,
-        mu,
+        friction: mu,
         shear_modulus,
         poisson,
     }
 }
 
+/// The core's error of a FASTSIM/Kalker call with the names of [`wc::CreepInput`]'s fields
+/// `spin` and `friction` spelled as this module's keyword arguments `phi` and `mu` (Kalker's
+/// symbols, fixed by DESIGN.md), so that the error names the argument the caller passed.
+fn kalker_kw(e: wc::Error) -> PyWrError {
+    match e {
+        wc::Error::Param(mut pe) => {
+            pe.name = match pe.name {
+                "spin" => "phi",
+                "friction" => "mu",
+                other => other,
+            };
+            PyWrError(wc::Error::Param(pe))
+        }
+        other => PyWrError(other),
+    }
+}
+
 /// FASTSIM creep forces on a Hertzian ellipse.
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m]; normal_force \[N\]; mu: friction coefficient [-].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -287,12 +307,13 @@ fn fastsim(
 ) -> PyResult<PyCreepForces> {
     let p = params(nx, ny, bound, flexibility, grid)?;
     let inp = input(a, b, xi, eta, phi, normal_force, mu, shear_modulus, poisson);
-    Ok(PyCreepForces(
-        wc::fastsim(&inp, &p).map_err(PyWrError::from)?,
-    ))
+    Ok(PyCreepForces(wc::fastsim(&inp, &p).map_err(kalker_kw)?))
 }
 
 /// Kalker's linear theory (no friction limit).
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, shear_modulus = 82e9, poisson = 0.28))]
@@ -306,9 +327,7 @@ fn kalker_linear(
     poisson: f64,
 ) -> PyResult<PyCreepForces> {
     let inp = input(a, b, xi, eta, phi, 0.0, 0.0, shear_modulus, poisson);
-    Ok(PyCreepForces(
-        wc::kalker_linear(&inp).map_err(PyWrError::from)?,
-    ))
+    Ok(PyCreepForces(wc::kalker_linear(&inp).map_err(kalker_kw)?))
 }
 
 /// A creepage argument of the batch call: one value for all, or one per case (a 1-D
@@ -400,6 +419,9 @@ pub fn fastsim_batch_into(
 
 /// FASTSIM over arrays of creepages (each a float or a 1-D float64 array of one common
 /// length n); returns (or fills `out`, shape (n, 3)) columns Fx \[N\], Fy \[N\], Mz [N m].
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m]; normal_force \[N\]; mu: friction coefficient [-].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -480,7 +502,7 @@ fn fastsim_batch<'py>(
         })?;
         if n <= BATCH_CHUNK {
             py.detach(|| fastsim_batch_into(&base, &p, vx, ve, vp, slice))
-                .map_err(PyWrError::from)?;
+                .map_err(kalker_kw)?;
         } else {
             // big batches: in chunks, checking for Ctrl-C between them
             interruptible(py, |flag| -> Result<(), PyWrError> {
@@ -496,7 +518,8 @@ fn fastsim_batch<'py>(
                         ve.range(start, end),
                         vp.range(start, end),
                         rows,
-                    )?;
+                    )
+                    .map_err(kalker_kw)?;
                 }
                 Ok(())
             })?;
@@ -551,6 +574,9 @@ fn to_grid<'py, T: numpy::Element>(
 }
 
 /// FASTSIM with traction and slip maps, for plotting.
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m]; normal_force \[N\]; mu: friction coefficient [-].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -582,7 +608,7 @@ fn fastsim_maps(
     let (nx, ny) = (p.nx, p.ny);
     let m = py
         .detach(|| wc::fastsim_maps(&inp, &p))
-        .map_err(PyWrError::from)?;
+        .map_err(kalker_kw)?;
     Ok(PyFastsimMaps {
         x: to_grid(py, m.x, ny, nx)?,
         y: m.y.into_pyarray(py).unbind(),

@@ -482,7 +482,7 @@ impl PyContactPatch {
     #[getter]
     fn creepages(&self) -> (f64, f64, f64) {
         let c = &self.0.creepages;
-        (c.xi, c.eta, c.phi)
+        (c.xi, c.eta, c.spin)
     }
 
     /// Creep forces on the wheel in the contact frame (Fx, Fy \[N\], Mz [N m]).

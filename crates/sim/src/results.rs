@@ -268,7 +268,7 @@ impl Results {
         self.eta
             .push(per(&|s| main(s).map_or(nan, |p| p.creepages.eta)));
         self.spin
-            .push(per(&|s| main(s).map_or(nan, |p| p.creepages.phi)));
+            .push(per(&|s| main(s).map_or(nan, |p| p.creepages.spin)));
         self.lv.push(per(&|s| {
             let f = contacts.wheel_force(s);
             if f.z > 0.1 * static_wheel_load {

@@ -165,9 +165,9 @@ impl PatchModel {
                 b: hertz.b,
                 xi: cr.xi,
                 eta: cr.eta,
-                phi: cr.phi,
+                spin: cr.spin,
                 normal_force: nf.force,
-                mu: self.friction,
+                friction: self.friction,
                 shear_modulus: self.material.shear_modulus(),
                 poisson: self.material.poisson(),
             })?

@@ -36,7 +36,7 @@ pub struct WheelsetVelocity {
     pub roll_rate: f64,
     /// Yaw rate ψ̇ [rad/s].
     pub yaw_rate: f64,
-    /// Pitch rate (axle spin) θ̇ [rad/s], e.g. V / r0 for pure rolling.
+    /// Pitch rate (axle rotation) θ̇ [rad/s], e.g. V / r0 for pure rolling.
     pub pitch_rate: f64,
 }
 
@@ -58,7 +58,7 @@ pub struct Creepages {
     /// Lateral creepage η [-].
     pub eta: f64,
     /// Spin creepage φ [1/m].
-    pub phi: f64,
+    pub spin: f64,
     /// Rolling speed V used to normalise [m/s].
     pub speed: f64,
     /// Longitudinal unit tangent t_x (track frame).
@@ -106,7 +106,7 @@ pub fn creepages(
     Ok(Creepages {
         xi: v.dot(&t_x) / speed,
         eta: v.dot(&t_y) / speed,
-        phi: omega.dot(&n) / speed,
+        spin: omega.dot(&n) / speed,
         speed,
         t_x: t_x.into(),
         t_y: t_y.into(),

@@ -20,12 +20,12 @@ pub fn fastsim_rows(
 ) -> Result<()> {
     let mut ws = FastsimWorkspace::new(params.nx, params.ny)?;
     for (i, row) in out.chunks_exact_mut(3).enumerate() {
-        let (xi, eta, phi) = creepages(i);
+        let (xi, eta, spin) = creepages(i);
         let f = fastsim_into(
             &CreepInput {
                 xi,
                 eta,
-                phi,
+                spin,
                 ..*base
             },
             params,
@@ -49,9 +49,9 @@ mod tests {
             b: 4e-3,
             xi: 0.0,
             eta: 0.0,
-            phi: 0.0,
+            spin: 0.0,
             normal_force: 1e5,
-            mu: 0.3,
+            friction: 0.3,
             shear_modulus: 82e9,
             poisson: 0.28,
         };
@@ -60,12 +60,12 @@ mod tests {
         let mut out = vec![0.0; 3 * 5];
         fastsim_rows(&base, &p, creep, &mut out).unwrap();
         for i in 0..5 {
-            let (xi, eta, phi) = creep(i);
+            let (xi, eta, spin) = creep(i);
             let f = fastsim(
                 &CreepInput {
                     xi,
                     eta,
-                    phi,
+                    spin,
                     ..base
                 },
                 &p,

@@ -312,7 +312,7 @@ impl Recorder for NoRecord {
 /// Flexibilities (L1, L2, L3) [m/Pa] of the chosen model.
 fn flexibilities(input: &CreepInput, params: &FastsimParams) -> Result<(f64, f64, f64)> {
     let (a, b) = (input.a, input.b);
-    let (xi, eta, phi) = (input.xi, input.eta, input.phi);
+    let (xi, eta, spin) = (input.xi, input.eta, input.spin);
     let g_mod = input.shear_modulus;
     let c = kalker_coefficients(a / b, input.poisson)?;
     let l1 = 8.0 * a / (3.0 * c.c11 * g_mod);
@@ -320,9 +320,9 @@ fn flexibilities(input: &CreepInput, params: &FastsimParams) -> Result<(f64, f64
     let l3 = std::f64::consts::PI * a * (a / b).sqrt() / (4.0 * c.c23 * g_mod);
     if params.flexibility == Flexibility::Single {
         let cc = (a * b).sqrt();
-        let norm = (xi * xi + eta * eta + cc * cc * phi * phi).sqrt();
+        let norm = (xi * xi + eta * eta + cc * cc * spin * spin).sqrt();
         if norm > 0.0 {
-            let l = (l1 * xi.abs() + l2 * eta.abs() + l3 * cc * phi.abs()) / norm;
+            let l = (l1 * xi.abs() + l2 * eta.abs() + l3 * cc * spin.abs()) / norm;
             return Ok((l, l, l));
         }
     }
@@ -357,13 +357,14 @@ fn run_contact_grid<R: Recorder>(
     let (dx, dy) = (2.0 * a / nx as f64, 2.0 * b / ny as f64);
     let parabolic = params.bound == TractionBound::Parabolic;
     let pi_ab = std::f64::consts::PI * a * b;
-    let peak = input.mu * input.normal_force * if parabolic { 2.0 / pi_ab } else { 1.5 / pi_ab };
-    let (xi_l1, eta_l2, phi_l3) = (input.xi / l1, input.eta / l2, input.phi / l3);
+    let peak =
+        input.friction * input.normal_force * if parabolic { 2.0 / pi_ab } else { 1.5 / pi_ab };
+    let (xi_l1, eta_l2, spin_l3) = (input.xi / l1, input.eta / l2, input.spin / l3);
     let mut out = CreepForces::default();
     for j in 0..ny {
         let y = -b + (j as f64 + 0.5) * dy;
         let (mut px, mut py) = (0.0f64, 0.0f64);
-        let dpx = -(xi_l1 - phi_l3 * y) * dx;
+        let dpx = -(xi_l1 - spin_l3 * y) * dx;
         for i in 0..nx {
             let x = a - (i as f64 + 0.5) * dx;
             let r = 1.0 - (x / a) * (x / a) - (y / b) * (y / b);
@@ -375,7 +376,7 @@ fn run_contact_grid<R: Recorder>(
                 continue;
             }
             px += dpx;
-            py -= (eta_l2 + phi_l3 * x) * dx;
+            py -= (eta_l2 + spin_l3 * x) * dx;
             let g = peak * if parabolic { r } else { r.sqrt() };
             let t2 = px * px + py * py;
             let slip = t2 > g * g;
@@ -409,13 +410,13 @@ fn run_strips<R: Recorder>(
         ws.set_grid(params.nx, params.ny);
     }
     let (a, b) = (input.a, input.b);
-    let (xi, eta, phi) = (input.xi, input.eta, input.phi);
+    let (xi, eta, spin) = (input.xi, input.eta, input.spin);
     let nx = params.nx;
     let ny = params.ny;
-    let mu_n = input.mu * input.normal_force;
+    let friction_n = input.friction * input.normal_force;
     let parabolic = params.bound == TractionBound::Parabolic;
     let (sum_h, sum_sqrt_h) = (ws.sum_h, ws.sum_sqrt_h);
-    let (xi_l1, eta_l2, phi_l3) = (xi / l1, eta / l2, phi / l3);
+    let (xi_l1, eta_l2, spin_l3) = (xi / l1, eta / l2, spin / l3);
 
     let FastsimWorkspace {
         y_over_b,
@@ -462,14 +463,18 @@ fn run_strips<R: Recorder>(
         };
     }
     capacity *= dy;
-    let bound_scale = if capacity > 0.0 { mu_n / capacity } else { 0.0 };
+    let bound_scale = if capacity > 0.0 {
+        friction_n / capacity
+    } else {
+        0.0
+    };
     for j in 0..ny {
         let a_j = a * a_j_over_a[j];
         let y_j = b * y_over_b[j];
         let dx = 2.0 * a_j / nx as f64;
-        dpx[j] = -(xi_l1 - phi_l3 * y_j) * dx;
+        dpx[j] = -(xi_l1 - spin_l3 * y_j) * dx;
         alpha[j] = -eta_l2 * dx;
-        beta[j] = -phi_l3 * dx * a_j;
+        beta[j] = -spin_l3 * dx * a_j;
         let gs = if parabolic {
             bound_scale * dx * dx
         } else {
@@ -537,8 +542,8 @@ pub fn fastsim_into(
 /// use wheelrail_core::{CreepInput, FastsimParams, fastsim};
 /// use wheelrail_core::TractionBound;
 /// // CONTACT fastsim.inp case 6 (elliptic bound): Fy / (mu N) = -0.5956
-/// let inp = CreepInput { a: 8e-3, b: 4e-3, xi: 0.0, eta: -6.25e-4, phi: 0.625,
-///                        normal_force: 82e3, mu: 0.3, shear_modulus: 82e9, poisson: 0.28 };
+/// let inp = CreepInput { a: 8e-3, b: 4e-3, xi: 0.0, eta: -6.25e-4, spin: 0.625,
+///                        normal_force: 82e3, friction: 0.3, shear_modulus: 82e9, poisson: 0.28 };
 /// let p = FastsimParams::new(100, 100).unwrap().with_bound(TractionBound::Elliptic);
 /// let f = fastsim(&inp, &p).unwrap();
 /// assert!((f.fy / (0.3 * 82e3) / -0.5956 - 1.0).abs() < 0.01);

@@ -22,12 +22,12 @@ use fastsim::{FastsimParams, FastsimWorkspace, fastsim_into};
 pub use types::{CreepForces, CreepInput};
 
 /// Kalker's linear theory (see [`crate::mechanics::kalker`]): exact for vanishing creepage, unbounded
-/// (no friction limit) otherwise; `mu` and `normal_force` are not used.
+/// (no friction limit) otherwise; `friction` and `normal_force` are not used.
 ///
 /// ```
 /// use wheelrail_core::{CreepInput, kalker_linear};
-/// let inp = CreepInput { a: 8e-3, b: 4e-3, xi: 1e-4, eta: 0.0, phi: 0.0, normal_force: 82e3,
-///                        mu: 0.3, shear_modulus: 82e9, poisson: 0.28 };
+/// let inp = CreepInput { a: 8e-3, b: 4e-3, xi: 1e-4, eta: 0.0, spin: 0.0, normal_force: 82e3,
+///                        friction: 0.3, shear_modulus: 82e9, poisson: 0.28 };
 /// let f = kalker_linear(&inp).unwrap();
 /// // Fx = -G a b C11 xi with C11 = 5.204 (a/b = 2, nu = 0.28)
 /// assert!((f.fx / (-82e9 * 8e-3 * 4e-3 * 5.204 * 1e-4) - 1.0).abs() < 2e-3);
@@ -40,8 +40,8 @@ pub fn kalker_linear(input: &CreepInput) -> Result<CreepForces> {
     let g = input.shear_modulus;
     Ok(CreepForces {
         fx: -g * ab * c.c11 * input.xi,
-        fy: -g * ab * (c.c22 * input.eta + sq * c.c23 * input.phi),
-        mz: -g * ab * sq * (-c.c23 * input.eta + sq * c.c33 * input.phi),
+        fy: -g * ab * (c.c22 * input.eta + sq * c.c23 * input.spin),
+        mz: -g * ab * sq * (-c.c23 * input.eta + sq * c.c33 * input.spin),
     })
 }
 
@@ -68,8 +68,8 @@ impl Default for CreepModel {
 /// ```
 /// use wheelrail_core::{CreepInput, CreepModel, CreepSolver, FastsimParams};
 /// let mut solver = CreepSolver::new(CreepModel::Fastsim(FastsimParams::default())).unwrap();
-/// let inp = CreepInput { a: 8e-3, b: 4e-3, xi: 0.1, eta: 0.0, phi: 0.0, normal_force: 82e3,
-///                        mu: 0.3, shear_modulus: 82e9, poisson: 0.28 };
+/// let inp = CreepInput { a: 8e-3, b: 4e-3, xi: 0.1, eta: 0.0, spin: 0.0, normal_force: 82e3,
+///                        friction: 0.3, shear_modulus: 82e9, poisson: 0.28 };
 /// let f = solver.creep_forces(&inp).unwrap();
 /// assert!((f.fx / (-0.3 * 82e3) - 1.0).abs() < 5e-3);   // full slip: |Fx| -> mu N
 /// ```

@@ -19,11 +19,11 @@ pub struct CreepInput {
     /// Lateral creepage η [-], e.g. -6.25e-4.
     pub eta: f64,
     /// Spin creepage φ [1/m], e.g. 0.625.
-    pub phi: f64,
+    pub spin: f64,
     /// Normal force N on the wheel \[N\], e.g. 82e3 (0 gives zero forces).
     pub normal_force: f64,
     /// Coefficient of friction μ [-], e.g. 0.3.
-    pub mu: f64,
+    pub friction: f64,
     /// Combined shear modulus G (Kalker eq. 1.44) \[Pa\], e.g. 82e9.
     pub shear_modulus: f64,
     /// Combined Poisson's ratio ν [-], in [0, 0.5), e.g. 0.28.
@@ -52,9 +52,9 @@ impl CreepInput {
             )?;
         }
         ensure_param(
-            self.phi.is_finite() && self.phi.abs() <= 1e6,
-            "phi",
-            self.phi,
+            self.spin.is_finite() && self.spin.abs() <= 1e6,
+            "spin",
+            self.spin,
             "a spin creepage in [-1e6, 1e6] 1/m",
         )?;
         ensure_param(
@@ -64,9 +64,9 @@ impl CreepInput {
             "a force in [0, 1e10] N",
         )?;
         ensure_param(
-            self.mu.is_finite() && (0.0..=10.0).contains(&self.mu),
-            "mu",
-            self.mu,
+            self.friction.is_finite() && (0.0..=10.0).contains(&self.friction),
+            "friction",
+            self.friction,
             "a friction coefficient in [0, 10]",
         )?;
         crate::mechanics::hertz::ensure_modulus("shear_modulus", self.shear_modulus)?;

@@ -12,7 +12,8 @@ in most variants) and writes, into ``--out`` (default ``docs/figures``):
   constant-D form of Eq. 7 and no damping;
 - ``study_stiffness.png``: the same for the Young's modulus across the steel range (and, as a
   sensitivity only, half and twice steel's);
-- ``study_spin.png``: the initial axle spin (mean radius, smaller radius, larger radius);
+- ``study_spin.png``: the initial pitch rate of the axle (V over the mean, smaller or larger
+  rolling radius);
 - ``study_climb_rate.png``: friction 0.3-0.6, creep-force model variants, the right rail's
   offset from the flange tip (the lateral push of the right wheel), and the speed;
 - on stdout (and into ``--table FILE`` if given) a Markdown table of every run.
@@ -130,9 +131,9 @@ def young(e_pa: float) -> Callable[[dict], None]:
     return m
 
 
-def spin(w: float) -> Callable[[dict], None]:
+def pitch_rate(w: float) -> Callable[[dict], None]:
     def m(d: dict) -> None:
-        d["initial"]["spin"] = w
+        d["initial"]["pitch_rate"] = w
 
     return m
 
@@ -345,11 +346,11 @@ def main(argv=None) -> int:
            ("E = 420 GPa (sensitivity, not steel)", young(420e9))],
         "study_stiffness.png",
     )
-    groups["spin"] = (
-        "Initial axle spin (default damping)",
+    groups["pitch_rate"] = (
+        "Initial pitch rate of the axle (default damping)",
         [("V / mean radius (code)", None),
-         (f"V / smaller radius {rr.min():.4f}", spin(v / rr.min())),
-         (f"V / larger radius {rr.max():.4f}", spin(v / rr.max()))],
+         (f"V / smaller radius {rr.min():.4f}", pitch_rate(v / rr.min())),
+         (f"V / larger radius {rr.max():.4f}", pitch_rate(v / rr.max()))],
         "study_spin.png",
     )
     cr = [(f"mu = {mu}", friction(mu)) for mu in (0.3, 0.4, 0.5, 0.6)]

@@ -74,8 +74,8 @@ class Wheelset:
                           -cfg.kz * d[2] - cfg.cz * v[2]])
             force += f
             moment += np.cross(arm, f)
-        # the wheel/rail contact: pose (x, y, z, roll, yaw), velocity (vx, vy, vz, roll
-        # rate, yaw rate, spin rate)
+        # the wheel/rail contact: pose (x, y, z, roll, yaw), velocity (vx, vy, vz, roll_rate,
+        # yaw_rate, pitch_rate)
         cf = self.contact.evaluate(
             (q[X], q[Y], q[Z], q[ROLL], q[YAW]),
             (q[VX], q[VY], q[VZ], q[ROLL_RATE], q[YAW_RATE], q[PITCH_RATE]))

@@ -350,7 +350,7 @@ series! {
     vz: "Vertical velocity [m/s].",
     roll_rate: "Roll rate [rad/s].",
     yaw_rate: "Yaw rate [rad/s].",
-    pitch_rate: "Axle spin [rad/s].",
+    pitch_rate: "Pitch rate of the axle [rad/s].",
 }
 
 pairs! {

@@ -2,8 +2,8 @@
 //! integrators, with its results `ContactForces` and `ContactPatch`.
 //!
 //! A pose is `(x, y, z, roll, yaw)` \[m, rad\], a velocity `(vx, vy, vz, roll_rate, yaw_rate,
-//! spin_rate)` \[m/s, rad/s\], both in the track frame (z from the centred rest height, the
-//! spin rate the axle's pitch rate, +V/r0 when rolling forward at V).
+//! pitch_rate)` \[m/s, rad/s\], both in the track frame (z from the centred rest height, the
+//! pitch rate the axle's rotation rate, +V/r0 when rolling forward at V).
 
 use numpy::ndarray::{Array2, Array3};
 use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayLike2};
@@ -228,7 +228,7 @@ impl PyWheelsetContact {
     }
 
     /// Contact forces at ``pose`` = (x, y, z, roll, yaw) \[m, rad\] moving at ``velocity`` =
-    /// (vx, vy, vz, roll_rate, yaw_rate, spin_rate) \[m/s, rad/s\]. Bad input raises
+    /// (vx, vy, vz, roll_rate, yaw_rate, pitch_rate) \[m/s, rad/s\]. Bad input raises
     /// OutOfRangeError naming the coordinate and leaves the element as it was.
     fn evaluate(
         &mut self,

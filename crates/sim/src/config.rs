@@ -95,10 +95,11 @@ pub struct InitialState {
     pub vy: f64,
     /// Yaw rate [rad/s].
     pub yaw_rate: f64,
-    /// Axle spin (pitch rate) [rad/s], e.g. 13.95; `None` (default): free rolling at the mean
-    /// rolling radius of the loaded wheels (see `simulation::initial_state`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub spin: Option<f64>,
+    /// Pitch rate θ̇ of the axle [rad/s], e.g. 13.95; `None` (default): free rolling at the
+    /// mean rolling radius of the loaded wheels (see `simulation::initial_state`). JSON key
+    /// `pitch_rate`; the older key `spin` is read as well.
+    #[serde(default, alias = "spin", skip_serializing_if = "Option::is_none")]
+    pub pitch_rate: Option<f64>,
 }
 
 /// Everything a run needs.
@@ -269,14 +270,14 @@ impl SimConfig {
         ] {
             ensure_param(v.is_finite() && v.abs() <= limit, name, v, expected)?;
         }
-        if let Some(spin) = self.initial.spin {
-            // the run's runaway limit on the axle spin (simulation.rs)
+        if let Some(pitch_rate) = self.initial.pitch_rate {
+            // the run's runaway limit on the axle's pitch rate (simulation.rs)
             let limit = 20.0 * self.speed / self.wheelset.nominal_radius[0];
             ensure_param(
-                spin.is_finite() && spin.abs() <= limit,
-                "initial.spin",
-                spin,
-                "an axle spin within 20 V / r0 rad/s",
+                pitch_rate.is_finite() && pitch_rate.abs() <= limit,
+                "initial.pitch_rate",
+                pitch_rate,
+                "a pitch rate within 20 V / r0 rad/s",
             )?;
         }
         Ok(())

@@ -80,7 +80,7 @@ pub mod idx {
     pub const YAW_RATE: usize = 9;
     /// Roll rate \[rad/s\].
     pub const ROLL_RATE: usize = 10;
-    /// Pitch rate (axle spin) \[rad/s\].
+    /// Pitch rate θ̇ of the axle \[rad/s\].
     pub const PITCH_RATE: usize = 11;
 }
 
@@ -301,7 +301,7 @@ mod tests {
         // torque the roll takes up the difference: Ixx φ̈ = +Iyy θ̇ ψ̇ (gyroscope law).
         let mut q = State::zeros();
         q[9] = 0.1; // yaw rate
-        q[11] = 65.0; // spin, ~30 m/s on 0.46 m
+        q[11] = 65.0; // pitch rate, ~30 m/s on 0.46 m
         let fr = frame_of(&q);
         let acc = accelerations(&body(), &q, &fr, &Loads::default());
         let expected = 168.0 * 65.0 * 0.1 / 656.0;

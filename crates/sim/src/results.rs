@@ -84,7 +84,7 @@ pub struct Results {
     /// Yaw rate [rad/s].
     #[serde(default)]
     pub yaw_rate: Vec<f64>,
-    /// Axle spin (pitch rate) [rad/s].
+    /// Pitch rate θ̇ of the axle [rad/s].
     pub pitch_rate: Vec<f64>,
     /// Contact angle of the main patch per wheel \[rad\] (NaN: no contact).
     pub contact_angle: Vec<[f64; 2]>,

@@ -79,7 +79,7 @@ fn offsets_constant(o: &wheelrail_core::geometry::RailOffset) -> bool {
 
 /// Plausible bounds of the state; beyond them the run has diverged.
 fn runaway_limits(cfg: &SimConfig) -> [f64; STATE_LEN] {
-    let spin = 20.0 * cfg.speed / cfg.wheelset.nominal_radius[0];
+    let pitch_rate = 20.0 * cfg.speed / cfg.wheelset.nominal_radius[0];
     [
         f64::INFINITY,
         0.2,
@@ -92,7 +92,7 @@ fn runaway_limits(cfg: &SimConfig) -> [f64; STATE_LEN] {
         20.0,
         200.0,
         200.0,
-        spin,
+        pitch_rate,
     ]
 }
 
@@ -626,12 +626,12 @@ fn initial_state(
     q[6] = cfg.speed;
     q[7] = cfg.initial.vy;
     q[9] = cfg.initial.yaw_rate;
-    // Free rolling: with no drive or brake torque the spin settles where the two wheels'
+    // Free rolling: with no drive or brake torque the pitch rate settles where the two wheels'
     // longitudinal creep moments cancel, which for like creep coefficients is V over the mean
-    // rolling radius. In the flange climb (radii 0.4570 and 0.4297 m) the spin settles within
+    // rolling radius. In the flange climb (radii 0.4570 and 0.4297 m) the pitch rate settles within
     // 0.01 s at V / 0.4441 m against V / 0.4433 m from the mean; starting at V over the smaller
     // radius instead (the previous comment) moves the peak of z by 0.5 ms
-    // (docs/flange_climb_study.md). `cfg.initial.spin` overrides it.
+    // (docs/flange_climb_study.md). `cfg.initial.pitch_rate` overrides it.
     let radii: Vec<f64> = Side::BOTH
         .iter()
         .filter_map(|&s| system.state.main_patch(s).map(|p| p.point.rolling_radius))
@@ -641,7 +641,7 @@ fn initial_state(
     } else {
         radii.iter().sum::<f64>() / radii.len() as f64
     };
-    q[11] = cfg.initial.spin.unwrap_or(cfg.speed / r_roll);
+    q[11] = cfg.initial.pitch_rate.unwrap_or(cfg.speed / r_roll);
     Ok(q)
 }
 

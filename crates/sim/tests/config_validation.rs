@@ -147,3 +147,23 @@ fn a_run_records_one_flag_row_per_sample() {
         .count() as u64;
     assert_eq!(res.stats.curvature_limited_samples, limited);
 }
+
+#[test]
+fn the_older_json_key_spin_loads_into_the_initial_pitch_rate() {
+    // `initial.pitch_rate` was called `spin` before issue 12; old configuration files load
+    let good = common::straight_track();
+    let mut c = good.clone();
+    c.initial.pitch_rate = Some(60.0);
+    let new = c.to_json();
+    assert!(new.contains("\"pitch_rate\":60.0"), "{new}");
+    let old = new.replace("\"pitch_rate\":60.0", "\"spin\":60.0");
+    assert_ne!(old, new);
+    let loaded = SimConfig::from_json(&old).unwrap();
+    assert_eq!(loaded.initial.pitch_rate, Some(60.0));
+    assert_eq!(loaded, c);
+    // out of range under either key: the error names the field
+    let e = SimConfig::from_json(&old.replace("\"spin\":60.0", "\"spin\":1e9"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("initial.pitch_rate"), "{e}");
+}

@@ -55,7 +55,7 @@ use super::switching::hybrid_online;
 /// component \[m/s\]: 2000, far above any rail vehicle; beyond it the input is a diverged run.
 pub const MAX_SPEED: f64 = 2e3;
 
-/// Largest angular rate accepted by [`WheelsetContact::evaluate`] (roll, yaw, axle spin)
+/// Largest angular rate accepted by [`WheelsetContact::evaluate`] (roll, yaw, pitch)
 /// \[rad/s\]: 1e5 (an axle of 0.46 m radius at 2000 m/s spins at 4350 rad/s).
 pub const MAX_RATE: f64 = 1e5;
 

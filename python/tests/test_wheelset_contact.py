@@ -59,7 +59,7 @@ def test_every_mode_gives_the_forces_simulate_recorded(flange_climb, mode):
     np.testing.assert_allclose(out["wheel_force"][:, :, 1], res.lateral_force, rtol=0, atol=tol)
     np.testing.assert_allclose(out["wheel_force"][:, :, 2], res.vertical_force, rtol=0, atol=tol)
     np.testing.assert_array_equal(out["online"], res.online)
-    np.testing.assert_array_equal(out["n_patches"], res.n_contacts)
+    np.testing.assert_array_equal(out["n_contacts"], res.n_contacts)
     np.testing.assert_array_equal(out["clamped"], res.clamped)
     single = res.n_contacts == 1
     np.testing.assert_allclose(out["normal_force"][single], res.normal_force[single],
@@ -147,7 +147,7 @@ def test_bad_input_is_named_and_leaves_the_element_unchanged(flange_climb):
     bad[3, 1] = 0.5  # y = 0.5 m
     with pytest.raises(wr.OutOfRangeError, match="^row 3: y = 0.5"):
         el.evaluate_batch(bad, vel[:5])
-    assert el.stats["evaluations"] == before["evaluations"] + 3
+    assert el.stats["contact_evaluations"] == before["contact_evaluations"] + 3
     # construction
     with pytest.raises(wr.TableError, match="hybrid mode needs a contact table"):
         wr.WheelsetContact.from_config(cfg, mode="hybrid")

@@ -6,17 +6,20 @@
 //! rail. Only file readers accept other units, and only when told (`LengthUnit::Millimetre`).
 //!
 //! # Frames
-//! - **Track frame** (`_tr`): X along the track in the direction of travel, Y lateral positive
+//! Every vector is in the **track frame** unless its doc says otherwise; names carry no frame
+//! suffix. Quantities of the wheel and of the rail are spelled out as `_wheel` and `_rail`
+//! (`s_wheel`, `curvature_rail`, `x_rail`).
+//! - **Track frame**: X along the track in the direction of travel, Y lateral positive
 //!   to the **left**, Z **up**; origin on the track centreline at the top-of-rail level.
 //! - **Sides**: index 0 = right wheel/rail (at -Y; k = 1 in the paper), index 1 = left (+Y; k = 2).
 //!   [`Side::sign`] is -1 for the right and +1 for the left side.
-//! - **Wheelset intermediate frame** (`_ws`): rotated from the track frame by yaw ψ about Z and
+//! - **Wheelset intermediate frame**: rotated from the track frame by yaw ψ about Z and
 //!   then roll φ about the new X axis; *not* by pitch θ (Sugiyama & Suda 2009, Sec. 2.1). Its
 //!   origin is the wheelset centre. Lateral shift `y` (+ left), vertical `z` (+ up, 0 in the
 //!   centred rest position), roll φ (+ lifts the left wheel), yaw ψ (+ turns the front left).
-//! - **Profile frames** (`_w` wheel, `_r` rail): one lateral coordinate `s` per profile, positive
-//!   toward the **field side** (away from the track centre), so left and right profiles are
-//!   mirror images and one profile object serves both sides. Wheel: rolling radius
+//! - **Profile frames** (one per wheel and rail profile): one lateral coordinate `s` per
+//!   profile, positive toward the **field side** (away from the track centre), so left and right
+//!   profiles are mirror images and one profile object serves both sides. Wheel: rolling radius
 //!   `r(s) = r_nominal + f_w(s)`, `s = 0` on the taping line, flange at negative `s`. Rail: head
 //!   height `z_r(s) <= 0` below the top of rail, before cant, `s = 0` on the rail axis.
 //!
@@ -24,10 +27,10 @@
 //! - Contact angle δ: angle between the vertical and the contact normal (from the rail into the
 //!   wheel), positive when the normal leans toward the track centre; flange contact is large and
 //!   positive.
-//! - Creepages (Kalker): ξ longitudinal, η lateral \[-\], φ spin \[1/m\], defined as
-//!   (velocity of the wheel material point − velocity of the rail material point) / rolling
-//!   speed, in the contact frame. Creep forces oppose creepage.
-//! - Penetration (indentation) `δn >= 0` means overlap; a negative value is a gap.
+//! - Creepages (Kalker): ξ longitudinal (`xi`), η lateral (`eta`) \[-\], φ spin (`spin`)
+//!   \[1/m\], defined as (velocity of the wheel material point − velocity of the rail material
+//!   point) / rolling speed, in the contact frame. Creep forces oppose creepage.
+//! - Penetration δn (`penetration`) >= 0 means overlap; a negative value is a gap.
 
 /// Side of the wheelset or track.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]

@@ -236,7 +236,7 @@ fn totals_are_the_sum_of_the_patches_about_the_centre() {
     for w in &out.wheels {
         for p in w {
             for i in 0..3 {
-                sum[i] += p.force_tr[i];
+                sum[i] += p.force[i];
             }
         }
     }

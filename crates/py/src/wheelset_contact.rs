@@ -205,14 +205,14 @@ impl PyWheelsetContact {
         self.0.mode().name()
     }
 
-    /// Counters since construction or ``reset()``: a dict with ``evaluations``,
+    /// Counters since construction or ``reset()``: a dict with ``contact_evaluations``,
     /// ``online_wheel_evaluations``, ``online_per_wheel`` (right, left), ``fallbacks``,
     /// ``curvature_limited``, ``tread_corrections``, ``tread_correction_failures``.
     #[getter]
     fn stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let s = self.0.stats();
         let d = PyDict::new(py);
-        d.set_item("evaluations", s.evaluations)?;
+        d.set_item("contact_evaluations", s.contact_evaluations)?;
         d.set_item("online_wheel_evaluations", s.online_wheel_evaluations)?;
         d.set_item("online_per_wheel", s.online_per_wheel)?;
         d.set_item("fallbacks", s.fallbacks)?;
@@ -249,7 +249,7 @@ impl PyWheelsetContact {
     /// integration), with the GIL released. Returns a dict of arrays: ``force`` (n, 3) \[N\]
     /// and ``moment`` (n, 3) \[N m\] on the wheelset about its centre, ``wheel_force``
     /// (n, 2, 3) \[N\] per wheel (right, left), ``normal_force`` (n, 2) \[N\] summed over a
-    /// wheel's patches, ``online`` (n, 2) bool, ``n_patches`` (n, 2), ``clamped`` (n,) bool;
+    /// wheel's patches, ``online`` (n, 2) bool, ``n_contacts`` (n, 2), ``clamped`` (n,) bool;
     /// all in the track frame. A failing row raises the error with its index (the rows
     /// before it have been evaluated; the element keeps their seeds).
     fn evaluate_batch<'py>(
@@ -293,9 +293,9 @@ impl PyWheelsetContact {
     fn __repr__(&self) -> String {
         let s = self.0.stats();
         format!(
-            "WheelsetContact(mode={:?}, evaluations={}, online_wheel_evaluations={})",
+            "WheelsetContact(mode={:?}, contact_evaluations={}, online_wheel_evaluations={})",
             self.0.mode().name(),
-            s.evaluations,
+            s.contact_evaluations,
             s.online_wheel_evaluations
         )
     }
@@ -328,7 +328,7 @@ struct Batch {
     wheel_force: Array3<f64>,
     normal_force: Array2<f64>,
     online: Array2<bool>,
-    n_patches: Array2<u32>,
+    n_contacts: Array2<u32>,
     clamped: Vec<bool>,
 }
 
@@ -340,7 +340,7 @@ impl Batch {
             wheel_force: Array3::zeros((n, 2, 3)),
             normal_force: Array2::zeros((n, 2)),
             online: Array2::from_elem((n, 2), false),
-            n_patches: Array2::zeros((n, 2)),
+            n_contacts: Array2::zeros((n, 2)),
             clamped: vec![false; n],
         }
     }
@@ -358,7 +358,7 @@ impl Batch {
             }
             self.normal_force[[i, k]] = out.wheels[k].iter().map(|p| p.normal_force).sum();
             self.online[[i, k]] = out.online[k];
-            self.n_patches[[i, k]] = out.wheels[k].len() as u32;
+            self.n_contacts[[i, k]] = out.wheels[k].len() as u32;
         }
         self.clamped[i] = out.clamped;
     }
@@ -370,7 +370,7 @@ impl Batch {
         d.set_item("wheel_force", self.wheel_force.into_pyarray(py))?;
         d.set_item("normal_force", self.normal_force.into_pyarray(py))?;
         d.set_item("online", self.online.into_pyarray(py))?;
-        d.set_item("n_patches", self.n_patches.into_pyarray(py))?;
+        d.set_item("n_contacts", self.n_contacts.into_pyarray(py))?;
         d.set_item("clamped", PyArray1::from_vec(py, self.clamped))?;
         Ok(d)
     }
@@ -488,7 +488,7 @@ impl PyContactPatch {
     /// Creep forces on the wheel in the contact frame (Fx, Fy \[N\], Mz [N m]).
     #[getter]
     fn creep_forces(&self) -> PyCreepForces {
-        PyCreepForces(self.0.creep)
+        PyCreepForces(self.0.creep_forces)
     }
 
     /// The Hertz ellipse at the normal force.
@@ -500,7 +500,7 @@ impl PyContactPatch {
     /// Total contact force on the wheel, track frame, shape (3,) \[N\].
     #[getter]
     fn force<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.0.force_tr)
+        PyArray1::from_slice(py, &self.0.force)
     }
 
     fn __repr__(&self) -> String {

@@ -150,8 +150,9 @@ fn main() {
             "{:8} {:>6} {:>7} {:>7.3} {:>5.3}/{:>5.3} {:>5} | {:>8.4} s {:>9.2} | {:>7.4} s {:>7.4} s {:>7.4} s {:>8.2} {:>8.2} {:>7.1} {:>7.2}",
             r.mode.name(),
             r.steps,
-            r.stats.evaluations,
-            r.stats.online_wheel_evaluations as f64 / (2 * r.stats.evaluations.max(1)) as f64,
+            r.stats.contact_evaluations,
+            r.stats.online_wheel_evaluations as f64
+                / (2 * r.stats.contact_evaluations.max(1)) as f64,
             r.stats.online_share(Side::Right),
             r.stats.online_share(Side::Left),
             r.stats.fallbacks,
@@ -161,7 +162,7 @@ fn main() {
             r.steps_wall_tread,
             r.steps_wall - r.steps_wall_tread,
             r.steps_wall / r.steps as f64 * 1e6,
-            r.steps_wall / r.stats.evaluations as f64 * 1e6,
+            r.steps_wall / r.stats.contact_evaluations as f64 * 1e6,
             t_end / r.steps_wall,
             online_steps / r.steps_wall,
         );

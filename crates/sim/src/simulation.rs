@@ -464,7 +464,7 @@ impl Simulation {
         results.stats = RunStats {
             steps: self.steps,
             rejected_steps: self.rejected,
-            contact_evaluations: c.evaluations,
+            contact_evaluations: c.contact_evaluations,
             online_wheel_evaluations: c.online_wheel_evaluations,
             fallbacks: c.fallbacks,
             curvature_limited: c.curvature_limited,

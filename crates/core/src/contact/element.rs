@@ -273,7 +273,7 @@ impl WheelsetContact {
         velocity: &WheelsetVelocity,
         out: &mut ContactForces,
     ) -> Result<(), Error> {
-        self.stats.evaluations += 1;
+        self.stats.contact_evaluations += 1;
         let lookup = match self.mode {
             ContactMode::Online => None,
             _ => {
@@ -376,10 +376,10 @@ impl WheelsetContact {
                 out.curvature_limited[k] |= limited;
                 let n = Vector3::from(patch.creepages.normal);
                 let at = Vector3::from(p.position) - n * (0.5 * p.penetration);
-                let f = Vector3::from(patch.force_tr);
+                let f = Vector3::from(patch.force);
                 force += f;
                 moment += (at - frame.center).cross(&f);
-                moment += n * patch.creep.mz;
+                moment += n * patch.creep_forces.mz;
                 if !out.wheels[k].is_full() {
                     out.wheels[k].push(patch);
                 }

@@ -36,7 +36,7 @@ impl ContactForces {
     pub fn wheel_force(&self, side: Side) -> Vector3<f64> {
         self.wheels[side.index()]
             .iter()
-            .map(|p| Vector3::from(p.force_tr))
+            .map(|p| Vector3::from(p.force))
             .sum()
     }
 
@@ -52,7 +52,7 @@ impl ContactForces {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ContactStats {
     /// Contact evaluations (each covers both wheels).
-    pub evaluations: u64,
+    pub contact_evaluations: u64,
     /// Wheel evaluations done by the on-line search (out of 2 per evaluation).
     pub online_wheel_evaluations: u64,
     /// On-line seeded searches that fell back to the full multi-point search.
@@ -74,10 +74,10 @@ pub struct ContactStats {
 impl ContactStats {
     /// Share of wheel `side`'s evaluations done on-line (0 before any evaluation).
     pub fn online_share(&self, side: Side) -> f64 {
-        if self.evaluations == 0 {
+        if self.contact_evaluations == 0 {
             0.0
         } else {
-            self.online_per_wheel[side.index()] as f64 / self.evaluations as f64
+            self.online_per_wheel[side.index()] as f64 / self.contact_evaluations as f64
         }
     }
 }

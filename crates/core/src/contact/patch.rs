@@ -54,9 +54,9 @@ pub struct PatchForces {
     /// Creepages and contact frame.
     pub creepages: Creepages,
     /// Creep forces on the wheel, contact frame.
-    pub creep: CreepForces,
+    pub creep_forces: CreepForces,
     /// Total contact force on the wheel, track frame \[N\].
-    pub force_tr: [f64; 3],
+    pub force: [f64; 3],
 }
 
 /// Relative curvatures (A, B) [1/m] fed to Hertz at a point with rolling radius
@@ -159,7 +159,7 @@ impl PatchModel {
         let k = shape.hertz_constant(&self.material);
         let nf = self.law.eval(k, p.penetration, rate)?;
         let hertz = shape.contact_from_force(nf.force, &self.material)?;
-        let creep = if nf.force > 0.0 && hertz.a > 0.0 {
+        let creep_forces = if nf.force > 0.0 && hertz.a > 0.0 {
             self.creep.creep_forces(&CreepInput {
                 a: hertz.a,
                 b: hertz.b,
@@ -174,7 +174,7 @@ impl PatchModel {
         } else {
             CreepForces::default()
         };
-        let force = cr.to_track(creep.fx, creep.fy, nf.force);
+        let force = cr.to_track(creep_forces.fx, creep_forces.fy, nf.force);
         Ok((
             PatchForces {
                 point: *p,
@@ -183,8 +183,8 @@ impl PatchModel {
                 hertz,
                 shape,
                 creepages: cr,
-                creep,
-                force_tr: force.into(),
+                creep_forces,
+                force: force.into(),
             },
             limited,
         ))

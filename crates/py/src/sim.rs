@@ -393,8 +393,8 @@ impl PyResults {
 
     /// Contact mode of the run: "online", "offline" or "hybrid".
     #[getter]
-    fn mode(&self) -> String {
-        self.0.mode.clone()
+    fn mode(&self) -> &'static str {
+        self.0.mode.name()
     }
 
     /// The configuration of the run.
@@ -436,7 +436,7 @@ impl PyResults {
     fn __repr__(&self) -> String {
         format!(
             "Results(mode={:?}, samples={}, t_end={} s, wall_time={:.3} s)",
-            self.0.mode,
+            self.0.mode.name(),
             self.0.len(),
             self.0.t.last().copied().unwrap_or(0.0),
             self.0.stats.wall_time

@@ -30,7 +30,7 @@ fn summary(res: &Results) {
     println!(
         "{:8} jump {:>8} | peak z {:5.2} mm at {:.4} s | max angle {:4.1} deg | max L/V {:.3} | \
          max pen {:.3} mm (true overlap {:.3}) | wall {:.4} s | on-line share {:.2}",
-        res.mode,
+        res.mode.name(),
         jump.map_or("none".into(), |t| format!("{t:.4} s")),
         res.z[i_zmax] * 1e3,
         res.t[i_zmax],

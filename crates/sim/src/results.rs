@@ -54,8 +54,8 @@ impl RunStats {
 /// Recorded time series of a run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Results {
-    /// Contact mode of the run.
-    pub mode: String,
+    /// Contact mode of the run (JSON: `"online"`, `"offline"` or `"hybrid"`).
+    pub mode: ContactMode,
     /// The configuration as JSON (reproduces the run).
     pub config_json: String,
     /// Time \[s\].
@@ -179,7 +179,7 @@ impl Results {
     /// Empty results for a configuration and mode.
     pub fn new(cfg: &SimConfig, mode: ContactMode) -> Self {
         Self {
-            mode: mode.name().to_string(),
+            mode,
             config_json: cfg.to_json(),
             ..Default::default()
         }
@@ -323,7 +323,7 @@ mod file {
                     .map_err(|e| err(path, e))
             };
             attr_str("format", "wheelrail-results")?;
-            attr_str("mode", &self.mode)?;
+            attr_str("mode", self.mode.name())?;
             attr_str("config_json", &self.config_json)?;
             attr_str(
                 "stats_json",

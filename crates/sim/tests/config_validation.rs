@@ -167,3 +167,17 @@ fn the_older_json_key_spin_loads_into_the_initial_pitch_rate() {
         .to_string();
     assert!(e.contains("initial.pitch_rate"), "{e}");
 }
+
+#[test]
+fn the_results_mode_is_a_contact_mode_written_as_its_name() {
+    // Results.mode is a ContactMode; JSON (and the HDF5 attribute, by name()) keep the strings
+    let cfg = common::straight_track();
+    for mode in ContactMode::ALL {
+        let r = Results::new(&cfg, mode);
+        assert_eq!(r.mode, mode);
+        let v: serde_json::Value = serde_json::to_value(&r).unwrap();
+        assert_eq!(v["mode"], mode.name());
+        let back: Results = serde_json::from_value(v).unwrap();
+        assert_eq!(back.mode, mode);
+    }
+}

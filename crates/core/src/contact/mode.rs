@@ -6,8 +6,9 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Which contact search the element uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+/// Which contact search the element uses. The default is [`Hybrid`](Self::Hybrid), the
+/// paper's method (and the default mode of a Python `wheelrail.simulate` run).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ContactMode {
     /// On-line search every evaluation: nodal detection of every contact (tread and flange)
@@ -19,6 +20,7 @@ pub enum ContactMode {
     /// The paper's method (Sec. 3.3): the table on the tread; the Newton search seeded by the
     /// table once the table's contact angle passes the threshold or its second-point gap says a
     /// second contact is near.
+    #[default]
     Hybrid,
 }
 

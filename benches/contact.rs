@@ -51,7 +51,7 @@ use wheelrail_core::{
     fastsim_into, hertz,
 };
 use wheelrail_sim::ContactMode;
-use wheelrail_sim::model::{self, State};
+use wheelrail_sim::model::{self, State, idx};
 
 fn spline_eval(c: &mut Criterion) {
     let s: Vec<f64> = (0..400).map(|i| -0.07 + i as f64 * 0.13 / 399.0).collect();
@@ -243,8 +243,8 @@ fn table_lookup_manchester(c: &mut Criterion) {
             let (q, _) = walk.next();
             fx.table
                 .lookup_into(
-                    black_box(q[1]),
-                    black_box(q[3]),
+                    black_box(q[idx::Y]),
+                    black_box(q[idx::YAW]),
                     wheelrail_core::OutOfTablePolicy::Clamp,
                     &mut cache,
                     &mut out,
@@ -564,8 +564,8 @@ fn contact_geometry(c: &mut Criterion) {
             let (q, f) = walk.next();
             fx.table
                 .lookup_into(
-                    black_box(q[1]),
-                    black_box(q[3]),
+                    black_box(q[idx::Y]),
+                    black_box(q[idx::YAW]),
                     wheelrail_core::OutOfTablePolicy::Clamp,
                     &mut cache,
                     &mut out,
@@ -576,7 +576,7 @@ fn contact_geometry(c: &mut Criterion) {
                 let w = &out.contact.wheels[side.index()];
                 for p in std::iter::once(&w.primary).chain(w.second.as_ref()) {
                     let mut sp = SurfaceParams::of(p);
-                    sp.x_rail += q[0];
+                    sp.x_rail += q[idx::X];
                     pen += contact_point_at(&fx.geom, side, f, &sp).penetration;
                 }
             }

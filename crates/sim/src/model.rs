@@ -200,8 +200,9 @@ impl Loads {
 /// Angular velocity of the wheelset in its intermediate frame, and of the frame itself.
 #[inline]
 fn angular_rates(q: &State) -> (Vector3<f64>, Vector3<f64>) {
-    let (s, c) = q[4].sin_cos();
-    let (yaw_rate, roll_rate, pitch_rate) = (q[9], q[10], q[11]);
+    let (s, c) = q[idx::ROLL].sin_cos();
+    let (yaw_rate, roll_rate, pitch_rate) =
+        (q[idx::YAW_RATE], q[idx::ROLL_RATE], q[idx::PITCH_RATE]);
     let frame = Vector3::new(roll_rate, yaw_rate * s, yaw_rate * c);
     let body = Vector3::new(roll_rate, pitch_rate + yaw_rate * s, yaw_rate * c);
     (body, frame)
@@ -223,7 +224,7 @@ pub fn suspension_loads(
     // angular velocity of the intermediate frame in the track frame (pitch does not move the
     // attachment points: they lie on the axle)
     let omega = rot * omega_local;
-    let v_center = Vector3::new(q[6], q[7], q[8]);
+    let v_center = Vector3::new(q[idx::VX], q[idx::VY], q[idx::VZ]);
     for sign in [-1.0, 1.0] {
         let arm = rot * Vector3::new(0.0, sign * susp.half_spacing, 0.0);
         let p = center + arm;
@@ -231,7 +232,7 @@ pub fn suspension_loads(
         // the frame's attachment point: at rest height (z = 0 relative), centred, moving at V
         let dx = p.x - (frame_x + 0.0);
         let dy = p.y - sign * susp.half_spacing;
-        let dz = q[2] + arm.z; // relative to the rest height
+        let dz = q[idx::Z] + arm.z; // relative to the rest height
         let f = Vector3::new(
             -susp.kx * dx - susp.cx * (v.x - speed),
             -susp.ky * dy - susp.cy * v.y,
@@ -241,7 +242,8 @@ pub fn suspension_loads(
     }
 }
 
-/// Accelerations from the loads: the right-hand side of the equations of motion.
+/// Accelerations from the loads: the right-hand side of the equations of motion, in the order
+/// of the positions ([`idx::X`] .. [`idx::PITCH`]: ẍ, ÿ, z̈, ψ̈, φ̈, θ̈).
 ///
 /// `loads` are the total force and moment about the centre (track frame), including gravity.
 pub fn accelerations(
@@ -255,8 +257,8 @@ pub fn accelerations(
     let (w, om) = angular_rates(q);
     let iw = Vector3::new(body.ixx * w.x, body.iyy * w.y, body.izz * w.z);
     let rhs = m_local - om.cross(&iw);
-    let (s, c) = q[4].sin_cos();
-    let (yaw_rate, roll_rate) = (q[9], q[10]);
+    let (s, c) = q[idx::ROLL].sin_cos();
+    let (yaw_rate, roll_rate) = (q[idx::YAW_RATE], q[idx::ROLL_RATE]);
     // ω̇ = (φ̈, θ̈ + ψ̈ sφ + ψ̇ φ̇ cφ, ψ̈ cφ - ψ̇ φ̇ sφ)
     let roll_acc = rhs.x / body.ixx;
     let yaw_acc = (rhs.z / body.izz + yaw_rate * roll_rate * s) / c;
@@ -267,7 +269,7 @@ pub fn accelerations(
 /// Kinetic energy of the wheelset \[J\] (translation plus rotation).
 pub fn kinetic_energy(body: &WheelsetBody, q: &State) -> f64 {
     let (w, _) = angular_rates(q);
-    let v2 = q[6] * q[6] + q[7] * q[7] + q[8] * q[8];
+    let v2 = q[idx::VX] * q[idx::VX] + q[idx::VY] * q[idx::VY] + q[idx::VZ] * q[idx::VZ];
     0.5 * body.mass * v2
         + 0.5 * (body.ixx * w.x * w.x + body.iyy * w.y * w.y + body.izz * w.z * w.z)
 }
@@ -300,33 +302,33 @@ mod tests {
         // Yawing at ψ̇ turns the spin momentum Iyy θ̇ e_Y at the rate -Iyy θ̇ ψ̇ e_X; with no
         // torque the roll takes up the difference: Ixx φ̈ = +Iyy θ̇ ψ̇ (gyroscope law).
         let mut q = State::zeros();
-        q[9] = 0.1; // yaw rate
-        q[11] = 65.0; // pitch rate, ~30 m/s on 0.46 m
+        q[idx::YAW_RATE] = 0.1;
+        q[idx::PITCH_RATE] = 65.0; // ~30 m/s on 0.46 m
         let fr = frame_of(&q);
         let acc = accelerations(&body(), &q, &fr, &Loads::default());
         let expected = 168.0 * 65.0 * 0.1 / 656.0;
         assert!(
-            (acc[4] - expected).abs() < 1e-12,
+            (acc[idx::ROLL] - expected).abs() < 1e-12,
             "{} vs {}",
-            acc[4],
+            acc[idx::ROLL],
             expected
         );
         // and a roll rate turns it at +Iyy θ̇ φ̇ e_Z: Izz ψ̈ = -Iyy θ̇ φ̇
         let mut q = State::zeros();
-        q[10] = 0.1;
-        q[11] = 65.0;
+        q[idx::ROLL_RATE] = 0.1;
+        q[idx::PITCH_RATE] = 65.0;
         let acc = accelerations(&body(), &q, &frame_of(&q), &Loads::default());
-        assert!((acc[3] + 168.0 * 65.0 * 0.1 / 656.0).abs() < 1e-12);
+        assert!((acc[idx::YAW] + 168.0 * 65.0 * 0.1 / 656.0).abs() < 1e-12);
     }
 
     #[test]
     fn torque_free_motion_conserves_energy_and_angular_momentum_rates() {
         // d/dt of the kinetic energy vanishes with no loads: check ω·(I ω̇) = 0 numerically
         let mut q = State::zeros();
-        q[4] = 0.01;
-        q[9] = 0.3;
-        q[10] = -0.2;
-        q[11] = 60.0;
+        q[idx::ROLL] = 0.01;
+        q[idx::YAW_RATE] = 0.3;
+        q[idx::ROLL_RATE] = -0.2;
+        q[idx::PITCH_RATE] = 60.0;
         let acc = accelerations(&body(), &q, &frame_of(&q), &Loads::default());
         // central differences along the motion; the tolerances sit at round-off (1e-8 of the
         // totals), far below a wrong gyroscopic term (~Iyy θ̇ ψ̇ φ̇ = 600 J/s here)

@@ -16,7 +16,7 @@ use wheelrail_core::error::ensure_param;
 use crate::config::{ContactMode, SimConfig, TIME_TOLERANCE};
 use crate::error::SimError;
 use crate::integrate::{self, Integrator, OdeSystem, Stages};
-use crate::model::{self, Loads, STATE_LEN, State};
+use crate::model::{self, Loads, STATE_LEN, State, idx};
 use crate::results::{Results, RunStats};
 
 /// Builds the contact geometry of a configuration.
@@ -79,21 +79,18 @@ fn offsets_constant(o: &wheelrail_core::geometry::RailOffset) -> bool {
 
 /// Plausible bounds of the state; beyond them the run has diverged.
 fn runaway_limits(cfg: &SimConfig) -> [f64; STATE_LEN] {
-    let pitch_rate = 20.0 * cfg.speed / cfg.wheelset.nominal_radius[0];
-    [
-        f64::INFINITY,
-        0.2,
-        0.1,
-        0.5,
-        0.3,
-        f64::INFINITY,
-        10.0 * cfg.speed + 10.0,
-        20.0,
-        20.0,
-        200.0,
-        200.0,
-        pitch_rate,
-    ]
+    let mut limits = [f64::INFINITY; STATE_LEN]; // x and pitch are unbounded
+    limits[idx::Y] = 0.2;
+    limits[idx::Z] = 0.1;
+    limits[idx::YAW] = 0.5;
+    limits[idx::ROLL] = 0.3;
+    limits[idx::VX] = 10.0 * cfg.speed + 10.0;
+    limits[idx::VY] = 20.0;
+    limits[idx::VZ] = 20.0;
+    limits[idx::YAW_RATE] = 200.0;
+    limits[idx::ROLL_RATE] = 200.0;
+    limits[idx::PITCH_RATE] = 20.0 * cfg.speed / cfg.wheelset.nominal_radius[0];
+    limits
 }
 
 /// The wheelset, its contact model and the loads, as an ODE system.
@@ -567,10 +564,10 @@ fn settle(
     let residual =
         |sys: &mut WheelsetSystem, z: f64, roll: f64| -> Result<Vector2<f64>, SimError> {
             let mut q = State::zeros();
-            q[1] = cfg.initial.y;
-            q[2] = z;
-            q[3] = cfg.initial.yaw;
-            q[4] = roll;
+            q[idx::Y] = cfg.initial.y;
+            q[idx::Z] = z;
+            q[idx::YAW] = cfg.initial.yaw;
+            q[idx::ROLL] = roll;
             let (loads, frame) = sys.loads(0.0, &q)?;
             let m_local = frame.rot.transpose() * loads.moment;
             // the vertical load and gravity are already in loads.force.z
@@ -619,13 +616,13 @@ fn initial_state(
 ) -> Result<State, SimError> {
     let (z, roll) = settle(cfg, geom, system)?;
     let mut q = State::zeros();
-    q[1] = cfg.initial.y;
-    q[2] = z;
-    q[3] = cfg.initial.yaw;
-    q[4] = roll;
-    q[6] = cfg.speed;
-    q[7] = cfg.initial.vy;
-    q[9] = cfg.initial.yaw_rate;
+    q[idx::Y] = cfg.initial.y;
+    q[idx::Z] = z;
+    q[idx::YAW] = cfg.initial.yaw;
+    q[idx::ROLL] = roll;
+    q[idx::VX] = cfg.speed;
+    q[idx::VY] = cfg.initial.vy;
+    q[idx::YAW_RATE] = cfg.initial.yaw_rate;
     // Free rolling: with no drive or brake torque the pitch rate settles where the two wheels'
     // longitudinal creep moments cancel, which for like creep coefficients is V over the mean
     // rolling radius. In the flange climb (radii 0.4570 and 0.4297 m) the pitch rate settles within
@@ -641,7 +638,7 @@ fn initial_state(
     } else {
         radii.iter().sum::<f64>() / radii.len() as f64
     };
-    q[11] = cfg.initial.pitch_rate.unwrap_or(cfg.speed / r_roll);
+    q[idx::PITCH_RATE] = cfg.initial.pitch_rate.unwrap_or(cfg.speed / r_roll);
     Ok(q)
 }
 

@@ -13,7 +13,7 @@ use std::sync::Arc;
 use wheelrail_core::contact::{ContactForces, WheelsetContact, hybrid_online};
 use wheelrail_core::units::Side;
 use wheelrail_sim::config::{Seeding, Switching, TableExit};
-use wheelrail_sim::model::{self, State};
+use wheelrail_sim::model::{self, State, idx};
 use wheelrail_sim::simulation::{generate_table, geometry};
 use wheelrail_sim::{ContactMode, SimConfig, SimError};
 
@@ -31,11 +31,11 @@ fn cfg() -> SimConfig {
 fn rigid_state(table: &wheelrail_core::table::ContactTable, y: f64, dz: f64) -> State {
     let lk = table.lookup_simple(y, 0.0).unwrap();
     let mut q = State::zeros();
-    q[1] = y;
-    q[2] = lk.contact.z - dz;
-    q[4] = lk.contact.roll;
-    q[6] = 6.0;
-    q[11] = -6.0 / 0.46;
+    q[idx::Y] = y;
+    q[idx::Z] = lk.contact.z - dz;
+    q[idx::ROLL] = lk.contact.roll;
+    q[idx::VX] = 6.0;
+    q[idx::PITCH_RATE] = -6.0 / 0.46;
     q
 }
 
@@ -120,7 +120,7 @@ fn table_exit_clamps_with_a_flag_or_stops_with_the_pose_and_range() {
         for (q, clamped) in [(&inside, false), (&outside, true), (&inside, false)] {
             m.evaluate(&model::pose(q), &model::velocity(q), &mut out)
                 .unwrap();
-            assert_eq!(out.clamped, clamped, "{mode:?} at y = {}", q[1]);
+            assert_eq!(out.clamped, clamped, "{mode:?} at y = {}", q[idx::Y]);
         }
         // error: a named error with the pose and the table's range
         cfg.contact.table_exit = TableExit::Error;

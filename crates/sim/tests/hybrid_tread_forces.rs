@@ -22,7 +22,7 @@ use std::sync::Arc;
 use nalgebra::Vector3;
 use wheelrail_core::contact::{ContactForces, WheelsetContact};
 use wheelrail_core::units::Side;
-use wheelrail_sim::model::{self, State};
+use wheelrail_sim::model::{self, State, idx};
 use wheelrail_sim::simulation::{Simulation, generate_table, geometry};
 use wheelrail_sim::{ContactMode, SimConfig, TableSpec};
 
@@ -113,7 +113,8 @@ fn tread_forces(cfg: &SimConfig, tol: f64) {
             online.evaluate(&pose, &velocity, &mut so).unwrap();
             let at = format!(
                 "y0 = {y0}, yaw0 = {yaw0}, y = {:.3e} m, yaw = {:.3e}",
-                q[1], q[3]
+                q[idx::Y],
+                q[idx::YAW]
             );
             // the test is about the table path: hybrid must have stayed off-line
             assert_eq!(sh.online, [false, false], "hybrid went on-line at {at}");

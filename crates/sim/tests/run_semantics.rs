@@ -13,6 +13,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use wheelrail_sim::integrate::Integrator;
+use wheelrail_sim::model::idx;
 use wheelrail_sim::simulation::{Simulation, generate_table, geometry};
 use wheelrail_sim::{ContactMode, Results, SimConfig, SimError, scenario, simulate};
 
@@ -42,8 +43,8 @@ fn a_run_ends_exactly_at_t_end_for_any_output_dt() {
         assert_eq!(res.t, expected, "t_end {t_end}, output_dt {out_dt}");
         assert_eq!(sim.t, t_end, "the simulation's own time is t_end");
         // the last sample is the final state of the run (no side step at t_end)
-        assert_eq!(*res.y.last().unwrap(), sim.q[1]);
-        assert_eq!(*res.z.last().unwrap(), sim.q[2]);
+        assert_eq!(*res.y.last().unwrap(), sim.q[idx::Y]);
+        assert_eq!(*res.z.last().unwrap(), sim.q[idx::Z]);
         // RK4 at dt = 1e-4: ceil(t_end / dt) steps, the last one cut at t_end
         let steps = (t_end / 1e-4 - 1e-9).ceil() as u64;
         assert_eq!(res.stats.steps, steps, "t_end {t_end}");

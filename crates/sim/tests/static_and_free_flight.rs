@@ -6,7 +6,7 @@ mod common;
 use std::sync::Arc;
 
 use wheelrail_sim::integrate::Integrator;
-use wheelrail_sim::model::{State, angular_momentum, kinetic_energy};
+use wheelrail_sim::model::{State, angular_momentum, idx, kinetic_energy};
 use wheelrail_sim::simulation::{Simulation, generate_table, geometry};
 use wheelrail_sim::{ContactMode, Results};
 
@@ -41,13 +41,13 @@ fn centred_wheelset_at_rest_carries_load_and_weight() {
 
 fn lifted_state(cfg: &wheelrail_sim::SimConfig) -> State {
     let mut q = State::zeros();
-    q[2] = 0.05; // 50 mm above the rest position: no contact
-    q[6] = cfg.speed;
-    q[7] = 0.2;
-    q[8] = 0.1;
-    q[9] = 0.3;
-    q[10] = -0.2;
-    q[11] = cfg.speed / 0.46;
+    q[idx::Z] = 0.05; // 50 mm above the rest position: no contact
+    q[idx::VX] = cfg.speed;
+    q[idx::VY] = 0.2;
+    q[idx::VZ] = 0.1;
+    q[idx::YAW_RATE] = 0.3;
+    q[idx::ROLL_RATE] = -0.2;
+    q[idx::PITCH_RATE] = cfg.speed / 0.46;
     q
 }
 
@@ -111,13 +111,13 @@ fn free_fall_converts_potential_to_kinetic_energy() {
     cfg.suspension.ky = 0.0;
     let geom = geometry(&cfg).unwrap();
     let mut q0 = lifted_state(&cfg);
-    q0[2] = 0.08;
+    q0[idx::Z] = 0.08;
     let mut sim = Simulation::with_state(&cfg, ContactMode::Online, geom, None, q0).unwrap();
     for _ in 0..200 {
         sim.step(1.0).unwrap();
     }
     let w = cfg.body.mass * cfg.gravity + cfg.vertical_load;
-    let total = |q: &State| kinetic_energy(&cfg.body, q) + w * q[2];
+    let total = |q: &State| kinetic_energy(&cfg.body, q) + w * q[idx::Z];
     let (a, b) = (total(&q0), total(&sim.q));
     assert!(((b - a) / a).abs() < 1e-9, "{a} -> {b}");
 }

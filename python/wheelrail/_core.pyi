@@ -451,9 +451,9 @@ class ContactPoint:
     @property
     def s_rail(self) -> float: ...  # rail lateral profile coordinate [m], + field side
     @property
-    def x(self) -> float: ...  # rail longitudinal coordinate (track X) [m]
+    def x(self) -> float: ...  # alias of x_rail [m]
     @property
-    def x_rail(self) -> float: ...  # same as x [m]
+    def x_rail(self) -> float: ...  # rail longitudinal coordinate (track X) [m]
     @property
     def position(self) -> NDArray[np.float64]: ...  # (3,): contact point, track frame [m]
     @property

@@ -81,13 +81,13 @@ impl PyContactPoint {
         self.point.s_rail
     }
 
-    /// Rail longitudinal coordinate (track X) of the contact point \[m\].
+    /// Alias of `x_rail` \[m\].
     #[getter]
     fn x(&self) -> f64 {
         self.point.x_rail
     }
 
-    /// Same as `x` \[m\].
+    /// Rail longitudinal coordinate (track X) of the contact point \[m\].
     #[getter]
     fn x_rail(&self) -> f64 {
         self.point.x_rail

@@ -83,7 +83,7 @@ fn hertz_bench(c: &mut Criterion) {
         })
     });
     let shape = HertzShape::new(0.8464, 2.406).unwrap();
-    g.bench_function("scale_by_approach", |b| {
+    g.bench_function("scale_by_penetration", |b| {
         b.iter(|| {
             k = k.wrapping_add(1);
             let d = 9.3e-5 * (1.0 + 0.1 * (k as f64 * 1e-3).sin());

@@ -5,7 +5,7 @@
 //!
 //! `spline_eval`: one cubic-spline evaluation with a warm interval hint.
 //! `hertz`: the Hertz shape solve from (A, B) plus the scaling by N, and the scaling by the
-//! approach alone, as the simulation calls them per contact per step.
+//! penetration alone, as the simulation calls them per contact per step.
 //! `fastsim/{10x10,20x20,40x40}`: the allocation-free FASTSIM kernel (`fastsim_into`) on the
 //! CONTACT case (a = 8 mm, b = 4 mm, N = 82 kN, partial slip), creepages drifting a little.
 //! `table_lookup`: see its function; `table_lookup/s1002_uic60_241x21/tread` is a lookup in
@@ -51,7 +51,7 @@ use wheelrail_core::{
     fastsim_into, hertz,
 };
 use wheelrail_sim::ContactMode;
-use wheelrail_sim::model::{self, State};
+use wheelrail_sim::model::{self, State, idx};
 
 fn spline_eval(c: &mut Criterion) {
     let s: Vec<f64> = (0..400).map(|i| -0.07 + i as f64 * 0.13 / 399.0).collect();
@@ -83,11 +83,11 @@ fn hertz_bench(c: &mut Criterion) {
         })
     });
     let shape = HertzShape::new(0.8464, 2.406).unwrap();
-    g.bench_function("scale_by_approach", |b| {
+    g.bench_function("scale_by_penetration", |b| {
         b.iter(|| {
             k = k.wrapping_add(1);
             let d = 9.3e-5 * (1.0 + 0.1 * (k as f64 * 1e-3).sin());
-            black_box(shape.contact_from_approach(black_box(d), &mat).unwrap())
+            black_box(shape.contact_from_penetration(black_box(d), &mat).unwrap())
         })
     });
     g.finish();
@@ -108,9 +108,9 @@ fn fastsim_bench(c: &mut Criterion) {
                     b: 4e-3,
                     xi: 2e-4 * t,
                     eta: -6.25e-4 * (1.0 + 0.1 * t),
-                    phi: 0.625,
+                    spin: 0.625,
                     normal_force: 82e3,
-                    mu: 0.3,
+                    friction: 0.3,
                     shear_modulus: 82e9,
                     poisson: 0.28,
                 };
@@ -243,8 +243,8 @@ fn table_lookup_manchester(c: &mut Criterion) {
             let (q, _) = walk.next();
             fx.table
                 .lookup_into(
-                    black_box(q[1]),
-                    black_box(q[3]),
+                    black_box(q[idx::Y]),
+                    black_box(q[idx::YAW]),
                     wheelrail_core::OutOfTablePolicy::Clamp,
                     &mut cache,
                     &mut out,
@@ -564,8 +564,8 @@ fn contact_geometry(c: &mut Criterion) {
             let (q, f) = walk.next();
             fx.table
                 .lookup_into(
-                    black_box(q[1]),
-                    black_box(q[3]),
+                    black_box(q[idx::Y]),
+                    black_box(q[idx::YAW]),
                     wheelrail_core::OutOfTablePolicy::Clamp,
                     &mut cache,
                     &mut out,
@@ -576,7 +576,7 @@ fn contact_geometry(c: &mut Criterion) {
                 let w = &out.contact.wheels[side.index()];
                 for p in std::iter::once(&w.primary).chain(w.second.as_ref()) {
                     let mut sp = SurfaceParams::of(p);
-                    sp.x_rail += q[0];
+                    sp.x_rail += q[idx::X];
                     pen += contact_point_at(&fx.geom, side, f, &sp).penetration;
                 }
             }

@@ -18,12 +18,24 @@ def test_hertz_contact_vector():
     hz = wr.hertz(A=0.8464, B=2.406, normal_force=82e3, young=209.92e9, poisson=0.28)
     assert hz.a == pytest.approx(8.000e-3, rel=1e-3)
     assert hz.b == pytest.approx(4.000e-3, rel=1e-3)
-    assert hz.approach == pytest.approx(9.266e-5, rel=1e-3)
+    assert hz.penetration == pytest.approx(9.266e-5, rel=1e-3)
     assert hz.p_max == pytest.approx(1223e6, rel=1e-3)
-    assert hz.stiffness == pytest.approx(9.19e10, rel=1e-3)
-    assert hz.stiffness * hz.approach**1.5 == pytest.approx(82e3, rel=1e-12)
-    back = wr.hertz_from_approach(A=0.8464, B=2.406, approach=hz.approach)
+    assert hz.hertz_constant == pytest.approx(9.19e10, rel=1e-3)
+    assert hz.hertz_constant * hz.penetration**1.5 == pytest.approx(82e3, rel=1e-12)
+    back = wr.hertz_from_penetration(A=0.8464, B=2.406, penetration=hz.penetration)
     assert back.normal_force == pytest.approx(82e3, rel=1e-12)
+
+
+def test_hertz_design_names_are_aliases():
+    # DESIGN.md names kept for outside callers: approach = penetration, stiffness =
+    # hertz_constant, hertz_from_approach = hertz_from_penetration
+    hz = wr.hertz(A=0.8464, B=2.406, normal_force=82e3)
+    assert hz.approach == hz.penetration and hz.stiffness == hz.hertz_constant
+    by_p = wr.hertz_from_penetration(0.8464, 2.406, penetration=9e-5)
+    by_a = wr.hertz_from_approach(0.8464, 2.406, approach=9e-5)
+    assert (by_a.normal_force, by_a.a, by_a.b) == (by_p.normal_force, by_p.a, by_p.b)
+    with pytest.raises(wr.OutOfRangeError, match="penetration"):
+        wr.hertz_from_approach(0.8464, 2.406, approach=1.0)
 
 
 def test_hertz_circle_closed_form():
@@ -32,7 +44,7 @@ def test_hertz_circle_closed_form():
     hz = wr.hertz(A=2.0, B=2.0, normal_force=50e3)
     a = (3 * 50e3 / (4 * es * 4.0)) ** (1 / 3)
     assert hz.a == pytest.approx(a, rel=1e-12) and hz.b == pytest.approx(a, rel=1e-12)
-    assert hz.approach == pytest.approx(a * a * 4.0, rel=1e-12)
+    assert hz.penetration == pytest.approx(a * a * 4.0, rel=1e-12)
 
 
 def test_relative_curvatures_and_errors():
@@ -111,6 +123,20 @@ def test_fastsim_batch_matches_single_and_fills_out():
         wr.fastsim(xi=0.0, eta=0.0, phi=0.0, bound="square", **CASE)
     with pytest.raises(wr.OutOfRangeError, match="nx"):
         wr.fastsim(xi=0.0, eta=0.0, phi=0.0, nx=0, **CASE)
+
+
+def test_fastsim_errors_name_the_keyword_passed():
+    # the core calls them spin and friction; the FASTSIM/Kalker functions keep Kalker's phi
+    # and mu (DESIGN.md), and their errors name those
+    bad_mu = dict(CASE, mu=-0.1)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bmu = -0\.1"):
+        wr.fastsim(xi=0.0, eta=0.0, phi=0.0, **bad_mu)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bmu = -0\.1"):
+        wr.fastsim_maps(xi=0.0, eta=0.0, phi=0.0, **bad_mu)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bphi = "):
+        wr.fastsim_batch(xi=0.0, eta=0.0, phi=np.array([0.0, 1e9]), **CASE)
+    with pytest.raises(wr.OutOfRangeError, match=r"\bphi = "):
+        wr.kalker_linear(a=8e-3, b=4e-3, xi=0.0, eta=0.0, phi=math.inf)
 
 
 def test_fastsim_batch_releases_the_gil():

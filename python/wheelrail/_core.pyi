@@ -289,6 +289,7 @@ class ParametricRail:
 __all__ += [
     "HertzContact",
     "hertz",
+    "hertz_from_penetration",
     "hertz_from_approach",
     "relative_curvatures",
     "kalker_coefficients",
@@ -311,13 +312,15 @@ class HertzContact:
     @property
     def b(self) -> float: ...  # semi-axis in the lateral direction [m]
     @property
-    def approach(self) -> float: ...  # indentation delta [m]
+    def penetration(self) -> float: ...  # penetration delta [m] (+ overlap)
+    @property
+    def approach(self) -> float: ...  # alias of penetration (DESIGN.md name) [m]
     @property
     def normal_force(self) -> float: ...  # [N]
     @property
-    def stiffness(self) -> float: ...  # Hertz constant K, N = K delta^1.5 [N/m^1.5]
+    def stiffness(self) -> float: ...  # alias of hertz_constant [N/m^1.5]
     @property
-    def hertz_constant(self) -> float: ...  # same as stiffness [N/m^1.5]
+    def hertz_constant(self) -> float: ...  # Hertz constant K, N = K delta^1.5 [N/m^1.5]
     @property
     def tangent_stiffness(self) -> float: ...  # dN/d delta [N/m]
     @property
@@ -334,10 +337,15 @@ def hertz(
 ) -> HertzContact:
     """Hertz contact; A, B: Johnson's relative curvatures (gap A x^2 + B y^2) [1/m]."""
 
+def hertz_from_penetration(
+    A: float, B: float, penetration: float, young: float = 209.92e9, poisson: float = 0.28
+) -> HertzContact:
+    """Hertz contact at penetration delta [m] (+ overlap); delta <= 0 gives a zero patch."""
+
 def hertz_from_approach(
     A: float, B: float, approach: float, young: float = 209.92e9, poisson: float = 0.28
 ) -> HertzContact:
-    """Hertz contact at approach delta [m]; delta <= 0 gives a zero patch."""
+    """The DESIGN.md name of hertz_from_penetration (same function; approach = penetration)."""
 
 def relative_curvatures(
     rolling_radius: float, contact_angle: float, curvature_wheel: float, curvature_rail: float
@@ -367,14 +375,19 @@ def kalker_linear(
     a: float, b: float, xi: float, eta: float, phi: float,
     shear_modulus: float = 82e9, poisson: float = 0.28,
 ) -> CreepForces:
-    """Kalker's linear theory (no friction limit)."""
+    """Kalker's linear theory (no friction limit).
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m]."""
 
 def fastsim(
     a: float, b: float, xi: float, eta: float, phi: float, normal_force: float, mu: float,
     shear_modulus: float = 82e9, poisson: float = 0.28, nx: int = 20, ny: int = 20,
     bound: _Bound = "parabolic", flexibility: _Flex = "three", grid: _Grid = "strips",
 ) -> CreepForces:
-    """Kalker's FASTSIM on an a x b Hertzian ellipse (nx elements per strip, ny strips)."""
+    """Kalker's FASTSIM on an a x b Hertzian ellipse (nx elements per strip, ny strips).
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m];
+    normal_force [N]; mu: friction coefficient [-]."""
 
 def fastsim_batch(
     a: float, b: float, xi: _Creepage, eta: _Creepage, phi: _Creepage, normal_force: float,
@@ -383,7 +396,10 @@ def fastsim_batch(
     out: Optional[npt.NDArray[np.float64]] = None,
 ) -> npt.NDArray[np.float64]:
     """FASTSIM over creepage arrays (each float or (n,) float64); returns (n, 3): fx, fy [N], mz [N m].
-    The GIL is released; ``out`` (n, 3) float64 C-contiguous is filled and returned when given."""
+    The GIL is released; ``out`` (n, 3) float64 C-contiguous is filled and returned when given.
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m];
+    normal_force [N]; mu: friction coefficient [-]."""
 
 @final
 class FastsimMaps:
@@ -411,7 +427,10 @@ def fastsim_maps(
     shear_modulus: float = 82e9, poisson: float = 0.28, nx: int = 20, ny: int = 20,
     bound: _Bound = "parabolic", flexibility: _Flex = "three", grid: _Grid = "strips",
 ) -> FastsimMaps:
-    """FASTSIM traction and slip maps for plotting."""
+    """FASTSIM traction and slip maps for plotting.
+
+    a, b: semi-axes [m]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage [1/m];
+    normal_force [N]; mu: friction coefficient [-]."""
 # --- table ---
 
 __all__ += ["ContactPoint", "RigidContact", "ContactTable", "_synthetic_table"]
@@ -432,9 +451,9 @@ class ContactPoint:
     @property
     def s_rail(self) -> float: ...  # rail lateral profile coordinate [m], + field side
     @property
-    def x(self) -> float: ...  # rail longitudinal coordinate (track X) [m]
+    def x(self) -> float: ...  # alias of x_rail [m]
     @property
-    def x_rail(self) -> float: ...  # same as x [m]
+    def x_rail(self) -> float: ...  # rail longitudinal coordinate (track X) [m]
     @property
     def position(self) -> NDArray[np.float64]: ...  # (3,): contact point, track frame [m]
     @property
@@ -1005,10 +1024,14 @@ class WheelsetContact:
                     table: Optional[ContactTable] = None) -> WheelsetContact: ...
     @property
     def mode(self) -> str: ...
+    # keys: contact_evaluations, online_wheel_evaluations, online_per_wheel, fallbacks,
+    # curvature_limited, tread_corrections, tread_correction_failures
     @property
     def stats(self) -> dict: ...
     def reset(self) -> None: ...
-    # pose (x, y, z, roll, yaw) [m, rad]; velocity (vx, vy, vz, roll_rate, yaw_rate, spin_rate)
+    # pose (x, y, z, roll, yaw) [m, rad]; velocity (vx, vy, vz, roll_rate, yaw_rate, pitch_rate)
     def evaluate(self, pose: ArrayLike, velocity: ArrayLike) -> ContactForces: ...
+    # keys: force, moment (n, 3); wheel_force (n, 2, 3); normal_force, online, n_contacts (n, 2);
+    # clamped (n,)
     def evaluate_batch(self, poses: ArrayLike, velocities: ArrayLike) -> dict: ...
 # --- end contact element ---

@@ -31,15 +31,15 @@ fn shared_data(file: &str) -> PathBuf {
 }
 
 /// CONTACT `fastsim.inp` material and patch (test_vectors.md).
-fn contact_case(xi: f64, eta: f64, phi: f64) -> CreepInput {
+fn contact_case(xi: f64, eta: f64, spin: f64) -> CreepInput {
     CreepInput {
         a: 8e-3,
         b: 4e-3,
         xi,
         eta,
-        phi,
+        spin,
         normal_force: 82e3,
-        mu: 0.3,
+        friction: 0.3,
         shear_modulus: 82e9,
         poisson: 0.28,
     }
@@ -56,7 +56,11 @@ fn hertz_contact_vector() {
     let c = hertz(0.8464, 2.406, 82e3, &steel).unwrap();
     assert!(rel(c.a, 8.000e-3) < 1e-3, "a = {}", c.a);
     assert!(rel(c.b, 4.000e-3) < 1e-3, "b = {}", c.b);
-    assert!(rel(c.approach, 9.266e-5) < 1e-3, "delta = {}", c.approach);
+    assert!(
+        rel(c.penetration, 9.266e-5) < 1e-3,
+        "delta = {}",
+        c.penetration
+    );
     assert!(rel(c.p_max, 1223e6) < 1e-3, "p_max = {}", c.p_max);
     assert!(
         rel(c.hertz_constant, 9.19e10) < 1e-3,
@@ -64,7 +68,7 @@ fn hertz_contact_vector() {
         c.hertz_constant
     );
     // the Hertz law itself: N = K delta^1.5
-    assert!(rel(c.hertz_constant * c.approach.powf(1.5), 82e3) < 1e-12);
+    assert!(rel(c.hertz_constant * c.penetration.powf(1.5), 82e3) < 1e-12);
 }
 
 #[test]
@@ -82,7 +86,7 @@ fn hertz_circle_closed_form() {
             c.b,
             a
         );
-        assert!(rel(c.approach, a * a * 2.0 * curv) < 1e-13);
+        assert!(rel(c.penetration, a * a * 2.0 * curv) < 1e-13);
         assert!(rel(c.p_max, 3.0 * n / (2.0 * PI * a * a)) < 1e-13);
     }
 }
@@ -129,10 +133,12 @@ fn hertz_elongated_closed_form() {
     let delta = 3.0 * n * k / (2.0 * PI * a * es);
     assert!(rel(c.a / c.b, 20.0) < 1e-10, "a/b = {}", c.a / c.b);
     assert!(rel(c.a, a) < 1e-9 && rel(c.b, a * g) < 1e-9);
-    assert!(rel(c.approach, delta) < 1e-9);
+    assert!(rel(c.penetration, delta) < 1e-9);
     // and rotated by 90 degrees: the long axis turns lateral
     let r = hertz(a_curv * 117.645_656_907_584, a_curv, n, &mat).unwrap();
-    assert!(rel(r.b, c.a) < 1e-12 && rel(r.a, c.b) < 1e-12 && rel(r.approach, c.approach) < 1e-12);
+    assert!(
+        rel(r.b, c.a) < 1e-12 && rel(r.a, c.b) < 1e-12 && rel(r.penetration, c.penetration) < 1e-12
+    );
 }
 
 #[test]
@@ -190,18 +196,18 @@ fn hertz_shape_solve_is_robust() {
             let back = (s.ellip_e / (g * g) - s.ellip_k) / (s.ellip_k - s.ellip_e);
             assert!(rel(back, ratio) < 1e-11, "ratio {ratio}: back {back}");
         }
-        // the two scalings agree: approach -> N -> same patch
+        // the two scalings agree: penetration -> N -> same patch
         let by_n = s.contact_from_force(70e3, &mat).unwrap();
-        let by_d = s.contact_from_approach(by_n.approach, &mat).unwrap();
+        let by_d = s.contact_from_penetration(by_n.penetration, &mat).unwrap();
         assert!(rel(by_d.normal_force, 70e3) < 1e-12 && rel(by_d.a, by_n.a) < 1e-12);
         ratio *= 1.7;
     }
     // separation and zero load give a zero patch, not NaN
     let s = HertzShape::new(0.8, 2.4).unwrap();
-    let z = s.contact_from_approach(-1e-6, &mat).unwrap();
+    let z = s.contact_from_penetration(-1e-6, &mat).unwrap();
     assert_eq!((z.normal_force, z.a, z.b, z.p_max), (0.0, 0.0, 0.0, 0.0));
     let z = s.contact_from_force(0.0, &mat).unwrap();
-    assert_eq!((z.a, z.approach, z.p_max), (0.0, 0.0, 0.0));
+    assert_eq!((z.a, z.penetration, z.p_max), (0.0, 0.0, 0.0));
 }
 
 #[test]
@@ -366,13 +372,13 @@ fn fastsim_linear_theory_limit_100x100() {
         f.fy / (g_ab * c.c22 * 1e-6)
     );
     // pure spin: Fy = -G (ab)^1.5 C23 phi, phi sqrt(ab) = 1e-6
-    let phi = 1e-6 / sq;
-    let f = fastsim(&contact_case(0.0, 0.0, phi), &p).unwrap();
-    let want = -g_ab * sq * c.c23 * phi;
+    let spin = 1e-6 / sq;
+    let f = fastsim(&contact_case(0.0, 0.0, spin), &p).unwrap();
+    let want = -g_ab * sq * c.c23 * spin;
     assert!(rel(f.fy, want) < 5e-4, "Fy(spin) {}", f.fy / want);
     // the linear-theory model uses our interpolation of Kalker's table, which agrees with
     // CONTACT's 4-digit C23 to 0.014 % (achieved); bound: half a unit of the 4th digit
-    let lin = kalker_linear(&contact_case(0.0, 0.0, phi)).unwrap();
+    let lin = kalker_linear(&contact_case(0.0, 0.0, spin)).unwrap();
     assert!(rel(lin.fy, want) < 2e-4, "{}", lin.fy / want);
 }
 
@@ -405,9 +411,9 @@ fn fastsim_is_odd() {
                 .unwrap()
                 .with_bound(bound)
                 .with_flexibility(flex);
-            for (xi, eta, phi) in [(1e-3, -2e-3, 0.7), (0.0, 1e-4, 0.0), (5e-3, 0.0, -3.0)] {
-                let f = fastsim(&contact_case(xi, eta, phi), &p).unwrap();
-                let m = fastsim(&contact_case(-xi, -eta, -phi), &p).unwrap();
+            for (xi, eta, spin) in [(1e-3, -2e-3, 0.7), (0.0, 1e-4, 0.0), (5e-3, 0.0, -3.0)] {
+                let f = fastsim(&contact_case(xi, eta, spin), &p).unwrap();
+                let m = fastsim(&contact_case(-xi, -eta, -spin), &p).unwrap();
                 assert_eq!((f.fx, f.fy, f.mz), (-m.fx, -m.fy, -m.mz));
             }
         }
@@ -435,7 +441,7 @@ fn fastsim_zero_load_and_bad_input() {
             ..contact_case(0.0, 0.0, 0.0)
         },
         CreepInput {
-            mu: -0.1,
+            friction: -0.1,
             ..contact_case(0.0, 0.0, 0.0)
         },
         CreepInput {
@@ -535,17 +541,17 @@ proptest! {
     #[test]
     fn fastsim_never_exceeds_friction(
         a in 1e-3f64..2e-2, aob in 0.05f64..20.0, xi in -0.05f64..0.05, eta in -0.05f64..0.05,
-        phi in -20.0f64..20.0, n in 0.0f64..2e5, mu in 0.0f64..0.8, nu in 0.0f64..0.49,
+        spin in -20.0f64..20.0, n in 0.0f64..2e5, friction in 0.0f64..0.8, nu in 0.0f64..0.49,
         nx in 1usize..40, ny in 1usize..40, elliptic in any::<bool>(), single in any::<bool>(),
     ) {
-        let inp = CreepInput { a, b: a / aob, xi, eta, phi, normal_force: n, mu,
+        let inp = CreepInput { a, b: a / aob, xi, eta, spin, normal_force: n, friction,
                                shear_modulus: 82e9, poisson: nu };
         let mut p = FastsimParams::new(nx, ny).unwrap();
         if elliptic { p = p.with_bound(TractionBound::Elliptic); }
         if single { p = p.with_flexibility(Flexibility::Single); }
         let f = fastsim(&inp, &p).unwrap();
         prop_assert!(f.fx.is_finite() && f.fy.is_finite() && f.mz.is_finite());
-        prop_assert!(f.tangential() <= mu * n * (1.0 + 1e-12) + 1e-300, "{} > {}", f.tangential(), mu * n);
+        prop_assert!(f.tangential() <= friction * n * (1.0 + 1e-12) + 1e-300, "{} > {}", f.tangential(), friction * n);
     }
 }
 

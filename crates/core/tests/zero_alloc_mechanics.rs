@@ -28,9 +28,9 @@ fn input(k: u32) -> CreepInput {
         b: 4e-3,
         xi: 1e-3 * t.cos(),
         eta: -6.25e-4,
-        phi: 0.625 * t.sin(),
+        spin: 0.625 * t.sin(),
         normal_force: 82e3,
-        mu: 0.3,
+        friction: 0.3,
         shear_modulus: 82e9,
         poisson: 0.28,
     }
@@ -48,9 +48,9 @@ fn hertz_and_normal_force_do_not_allocate() {
             let c = hertz(a, b * (1.0 + 0.5 * t.cos()), 60e3, &mat).unwrap();
             let s = HertzShape::new(a, b).unwrap();
             let d = s
-                .contact_from_approach(1e-4 * (1.0 + t.sin()), &mat)
+                .contact_from_penetration(1e-4 * (1.0 + t.sin()), &mat)
                 .unwrap();
-            let f = law.eval(d.hertz_constant, d.approach, 0.01).unwrap();
+            let f = law.eval(d.hertz_constant, d.penetration, 0.01).unwrap();
             let kc = kalker_coefficients(c.a / c.b, 0.28).unwrap();
             acc += c.a + d.b + f.force + kc.c23;
         }

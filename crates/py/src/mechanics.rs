@@ -39,17 +39,22 @@ impl PyHertzContact {
     fn b(&self) -> f64 {
         self.contact.b
     }
-    /// Approach (indentation) delta \[m\].
+    /// Penetration delta of the two bodies \[m\] (+ overlap).
+    #[getter]
+    fn penetration(&self) -> f64 {
+        self.contact.penetration
+    }
+    /// Alias of penetration (DESIGN.md name) \[m\].
     #[getter]
     fn approach(&self) -> f64 {
-        self.contact.approach
+        self.contact.penetration
     }
     /// Normal force N \[N\].
     #[getter]
     fn normal_force(&self) -> f64 {
         self.contact.normal_force
     }
-    /// Hertz constant K of N = K delta^1.5 [N/m^1.5] (same as `hertz_constant`).
+    /// Alias of hertz_constant: K of N = K delta^1.5 [N/m^1.5].
     #[getter]
     fn stiffness(&self) -> f64 {
         self.contact.hertz_constant
@@ -87,8 +92,8 @@ impl PyHertzContact {
     fn __repr__(&self) -> String {
         let c = &self.contact;
         format!(
-            "HertzContact(a={:.6e}, b={:.6e}, approach={:.6e}, normal_force={:.6e}, stiffness={:.6e}, p_max={:.6e})",
-            c.a, c.b, c.approach, c.normal_force, c.hertz_constant, c.p_max
+            "HertzContact(a={:.6e}, b={:.6e}, penetration={:.6e}, normal_force={:.6e}, hertz_constant={:.6e}, p_max={:.6e})",
+            c.a, c.b, c.penetration, c.normal_force, c.hertz_constant, c.p_max
         )
     }
 }
@@ -116,7 +121,27 @@ fn hertz(A: f64, B: f64, normal_force: f64, young: f64, poisson: f64) -> PyResul
     Ok(PyHertzContact { contact, shape })
 }
 
-/// Hertz contact at a given approach delta \[m\] (<= 0: apart, zero patch).
+/// Hertz contact at a given penetration delta \[m\] (+ overlap; <= 0: apart, zero patch).
+#[wheelrail_py_macros::guarded]
+#[pyfunction]
+#[pyo3(signature = (A, B, penetration, young = 209.92e9, poisson = 0.28))]
+#[allow(non_snake_case)]
+fn hertz_from_penetration(
+    A: f64,
+    B: f64,
+    penetration: f64,
+    young: f64,
+    poisson: f64,
+) -> PyResult<PyHertzContact> {
+    let (shape, mat) = shape_and_material(A, B, young, poisson)?;
+    let contact = shape
+        .contact_from_penetration(penetration, &mat)
+        .map_err(PyWrError::from)?;
+    Ok(PyHertzContact { contact, shape })
+}
+
+/// The DESIGN.md name of `hertz_from_penetration` (same function; `approach` is the
+/// penetration delta \[m\]).
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (A, B, approach, young = 209.92e9, poisson = 0.28))]
@@ -128,11 +153,7 @@ fn hertz_from_approach(
     young: f64,
     poisson: f64,
 ) -> PyResult<PyHertzContact> {
-    let (shape, mat) = shape_and_material(A, B, young, poisson)?;
-    let contact = shape
-        .contact_from_approach(approach, &mat)
-        .map_err(PyWrError::from)?;
-    Ok(PyHertzContact { contact, shape })
+    hertz_from_penetration(A, B, approach, young, poisson)
 }
 
 /// Relative curvatures (A, B) [1/m] from rolling radius, contact angle and profile curvatures.
@@ -230,15 +251,35 @@ fn input(
         b,
         xi,
         eta,
-        phi,
+        spin: phi,
         normal_force,
-        mu,
+        friction: mu,
         shear_modulus,
         poisson,
     }
 }
 
+/// The core's error of a FASTSIM/Kalker call with the names of [`wc::CreepInput`]'s fields
+/// `spin` and `friction` spelled as this module's keyword arguments `phi` and `mu` (Kalker's
+/// symbols, fixed by DESIGN.md), so that the error names the argument the caller passed.
+fn kalker_kw(e: wc::Error) -> PyWrError {
+    match e {
+        wc::Error::Param(mut pe) => {
+            pe.name = match pe.name {
+                "spin" => "phi",
+                "friction" => "mu",
+                other => other,
+            };
+            PyWrError(wc::Error::Param(pe))
+        }
+        other => PyWrError(other),
+    }
+}
+
 /// FASTSIM creep forces on a Hertzian ellipse.
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m]; normal_force \[N\]; mu: friction coefficient [-].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -266,12 +307,13 @@ fn fastsim(
 ) -> PyResult<PyCreepForces> {
     let p = params(nx, ny, bound, flexibility, grid)?;
     let inp = input(a, b, xi, eta, phi, normal_force, mu, shear_modulus, poisson);
-    Ok(PyCreepForces(
-        wc::fastsim(&inp, &p).map_err(PyWrError::from)?,
-    ))
+    Ok(PyCreepForces(wc::fastsim(&inp, &p).map_err(kalker_kw)?))
 }
 
 /// Kalker's linear theory (no friction limit).
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, shear_modulus = 82e9, poisson = 0.28))]
@@ -285,9 +327,7 @@ fn kalker_linear(
     poisson: f64,
 ) -> PyResult<PyCreepForces> {
     let inp = input(a, b, xi, eta, phi, 0.0, 0.0, shear_modulus, poisson);
-    Ok(PyCreepForces(
-        wc::kalker_linear(&inp).map_err(PyWrError::from)?,
-    ))
+    Ok(PyCreepForces(wc::kalker_linear(&inp).map_err(kalker_kw)?))
 }
 
 /// A creepage argument of the batch call: one value for all, or one per case (a 1-D
@@ -379,6 +419,9 @@ pub fn fastsim_batch_into(
 
 /// FASTSIM over arrays of creepages (each a float or a 1-D float64 array of one common
 /// length n); returns (or fills `out`, shape (n, 3)) columns Fx \[N\], Fy \[N\], Mz [N m].
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m]; normal_force \[N\]; mu: friction coefficient [-].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -459,7 +502,7 @@ fn fastsim_batch<'py>(
         })?;
         if n <= BATCH_CHUNK {
             py.detach(|| fastsim_batch_into(&base, &p, vx, ve, vp, slice))
-                .map_err(PyWrError::from)?;
+                .map_err(kalker_kw)?;
         } else {
             // big batches: in chunks, checking for Ctrl-C between them
             interruptible(py, |flag| -> Result<(), PyWrError> {
@@ -475,7 +518,8 @@ fn fastsim_batch<'py>(
                         ve.range(start, end),
                         vp.range(start, end),
                         rows,
-                    )?;
+                    )
+                    .map_err(kalker_kw)?;
                 }
                 Ok(())
             })?;
@@ -530,6 +574,9 @@ fn to_grid<'py, T: numpy::Element>(
 }
 
 /// FASTSIM with traction and slip maps, for plotting.
+///
+/// a, b: semi-axes \[m\]; xi, eta: longitudinal and lateral creepage [-]; phi: spin creepage
+/// [1/m]; normal_force \[N\]; mu: friction coefficient [-].
 #[wheelrail_py_macros::guarded]
 #[pyfunction]
 #[pyo3(signature = (a, b, xi, eta, phi, normal_force, mu, shear_modulus = 82e9, poisson = 0.28,
@@ -561,7 +608,7 @@ fn fastsim_maps(
     let (nx, ny) = (p.nx, p.ny);
     let m = py
         .detach(|| wc::fastsim_maps(&inp, &p))
-        .map_err(PyWrError::from)?;
+        .map_err(kalker_kw)?;
     Ok(PyFastsimMaps {
         x: to_grid(py, m.x, ny, nx)?,
         y: m.y.into_pyarray(py).unbind(),
@@ -581,6 +628,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCreepForces>()?;
     m.add_class::<PyFastsimMaps>()?;
     m.add_function(wrap_pyfunction!(hertz, m)?)?;
+    m.add_function(wrap_pyfunction!(hertz_from_penetration, m)?)?;
     m.add_function(wrap_pyfunction!(hertz_from_approach, m)?)?;
     m.add_function(wrap_pyfunction!(relative_curvatures, m)?)?;
     m.add_function(wrap_pyfunction!(kalker_coefficients, m)?)?;

@@ -54,8 +54,8 @@ impl RunStats {
 /// Recorded time series of a run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Results {
-    /// Contact mode of the run.
-    pub mode: String,
+    /// Contact mode of the run (JSON: `"online"`, `"offline"` or `"hybrid"`).
+    pub mode: ContactMode,
     /// The configuration as JSON (reproduces the run).
     pub config_json: String,
     /// Time \[s\].
@@ -84,7 +84,7 @@ pub struct Results {
     /// Yaw rate [rad/s].
     #[serde(default)]
     pub yaw_rate: Vec<f64>,
-    /// Axle spin (pitch rate) [rad/s].
+    /// Pitch rate θ̇ of the axle [rad/s].
     pub pitch_rate: Vec<f64>,
     /// Contact angle of the main patch per wheel \[rad\] (NaN: no contact).
     pub contact_angle: Vec<[f64; 2]>,
@@ -179,7 +179,7 @@ impl Results {
     /// Empty results for a configuration and mode.
     pub fn new(cfg: &SimConfig, mode: ContactMode) -> Self {
         Self {
-            mode: mode.name().to_string(),
+            mode,
             config_json: cfg.to_json(),
             ..Default::default()
         }
@@ -268,7 +268,7 @@ impl Results {
         self.eta
             .push(per(&|s| main(s).map_or(nan, |p| p.creepages.eta)));
         self.spin
-            .push(per(&|s| main(s).map_or(nan, |p| p.creepages.phi)));
+            .push(per(&|s| main(s).map_or(nan, |p| p.creepages.spin)));
         self.lv.push(per(&|s| {
             let f = contacts.wheel_force(s);
             if f.z > 0.1 * static_wheel_load {
@@ -323,7 +323,7 @@ mod file {
                     .map_err(|e| err(path, e))
             };
             attr_str("format", "wheelrail-results")?;
-            attr_str("mode", &self.mode)?;
+            attr_str("mode", self.mode.name())?;
             attr_str("config_json", &self.config_json)?;
             attr_str(
                 "stats_json",

@@ -16,7 +16,7 @@ use wheelrail_core::error::ensure_param;
 use crate::config::{ContactMode, SimConfig, TIME_TOLERANCE};
 use crate::error::SimError;
 use crate::integrate::{self, Integrator, OdeSystem, Stages};
-use crate::model::{self, Loads, STATE_LEN, State};
+use crate::model::{self, Loads, STATE_LEN, State, idx};
 use crate::results::{Results, RunStats};
 
 /// Builds the contact geometry of a configuration.
@@ -79,21 +79,18 @@ fn offsets_constant(o: &wheelrail_core::geometry::RailOffset) -> bool {
 
 /// Plausible bounds of the state; beyond them the run has diverged.
 fn runaway_limits(cfg: &SimConfig) -> [f64; STATE_LEN] {
-    let spin = 20.0 * cfg.speed / cfg.wheelset.nominal_radius[0];
-    [
-        f64::INFINITY,
-        0.2,
-        0.1,
-        0.5,
-        0.3,
-        f64::INFINITY,
-        10.0 * cfg.speed + 10.0,
-        20.0,
-        20.0,
-        200.0,
-        200.0,
-        spin,
-    ]
+    let mut limits = [f64::INFINITY; STATE_LEN]; // x and pitch are unbounded
+    limits[idx::Y] = 0.2;
+    limits[idx::Z] = 0.1;
+    limits[idx::YAW] = 0.5;
+    limits[idx::ROLL] = 0.3;
+    limits[idx::VX] = 10.0 * cfg.speed + 10.0;
+    limits[idx::VY] = 20.0;
+    limits[idx::VZ] = 20.0;
+    limits[idx::YAW_RATE] = 200.0;
+    limits[idx::ROLL_RATE] = 200.0;
+    limits[idx::PITCH_RATE] = 20.0 * cfg.speed / cfg.wheelset.nominal_radius[0];
+    limits
 }
 
 /// The wheelset, its contact model and the loads, as an ODE system.
@@ -464,7 +461,7 @@ impl Simulation {
         results.stats = RunStats {
             steps: self.steps,
             rejected_steps: self.rejected,
-            contact_evaluations: c.evaluations,
+            contact_evaluations: c.contact_evaluations,
             online_wheel_evaluations: c.online_wheel_evaluations,
             fallbacks: c.fallbacks,
             curvature_limited: c.curvature_limited,
@@ -567,10 +564,10 @@ fn settle(
     let residual =
         |sys: &mut WheelsetSystem, z: f64, roll: f64| -> Result<Vector2<f64>, SimError> {
             let mut q = State::zeros();
-            q[1] = cfg.initial.y;
-            q[2] = z;
-            q[3] = cfg.initial.yaw;
-            q[4] = roll;
+            q[idx::Y] = cfg.initial.y;
+            q[idx::Z] = z;
+            q[idx::YAW] = cfg.initial.yaw;
+            q[idx::ROLL] = roll;
             let (loads, frame) = sys.loads(0.0, &q)?;
             let m_local = frame.rot.transpose() * loads.moment;
             // the vertical load and gravity are already in loads.force.z
@@ -619,19 +616,19 @@ fn initial_state(
 ) -> Result<State, SimError> {
     let (z, roll) = settle(cfg, geom, system)?;
     let mut q = State::zeros();
-    q[1] = cfg.initial.y;
-    q[2] = z;
-    q[3] = cfg.initial.yaw;
-    q[4] = roll;
-    q[6] = cfg.speed;
-    q[7] = cfg.initial.vy;
-    q[9] = cfg.initial.yaw_rate;
-    // Free rolling: with no drive or brake torque the spin settles where the two wheels'
+    q[idx::Y] = cfg.initial.y;
+    q[idx::Z] = z;
+    q[idx::YAW] = cfg.initial.yaw;
+    q[idx::ROLL] = roll;
+    q[idx::VX] = cfg.speed;
+    q[idx::VY] = cfg.initial.vy;
+    q[idx::YAW_RATE] = cfg.initial.yaw_rate;
+    // Free rolling: with no drive or brake torque the pitch rate settles where the two wheels'
     // longitudinal creep moments cancel, which for like creep coefficients is V over the mean
-    // rolling radius. In the flange climb (radii 0.4570 and 0.4297 m) the spin settles within
+    // rolling radius. In the flange climb (radii 0.4570 and 0.4297 m) the pitch rate settles within
     // 0.01 s at V / 0.4441 m against V / 0.4433 m from the mean; starting at V over the smaller
     // radius instead (the previous comment) moves the peak of z by 0.5 ms
-    // (docs/flange_climb_study.md). `cfg.initial.spin` overrides it.
+    // (docs/flange_climb_study.md). `cfg.initial.pitch_rate` overrides it.
     let radii: Vec<f64> = Side::BOTH
         .iter()
         .filter_map(|&s| system.state.main_patch(s).map(|p| p.point.rolling_radius))
@@ -641,7 +638,7 @@ fn initial_state(
     } else {
         radii.iter().sum::<f64>() / radii.len() as f64
     };
-    q[11] = cfg.initial.spin.unwrap_or(cfg.speed / r_roll);
+    q[idx::PITCH_RATE] = cfg.initial.pitch_rate.unwrap_or(cfg.speed / r_roll);
     Ok(q)
 }
 

@@ -147,3 +147,37 @@ fn a_run_records_one_flag_row_per_sample() {
         .count() as u64;
     assert_eq!(res.stats.curvature_limited_samples, limited);
 }
+
+#[test]
+fn the_older_json_key_spin_loads_into_the_initial_pitch_rate() {
+    // `initial.pitch_rate` was called `spin` before issue 12; old configuration files load
+    let good = common::straight_track();
+    let mut c = good.clone();
+    c.initial.pitch_rate = Some(60.0);
+    let new = c.to_json();
+    assert!(new.contains("\"pitch_rate\":60.0"), "{new}");
+    let old = new.replace("\"pitch_rate\":60.0", "\"spin\":60.0");
+    assert_ne!(old, new);
+    let loaded = SimConfig::from_json(&old).unwrap();
+    assert_eq!(loaded.initial.pitch_rate, Some(60.0));
+    assert_eq!(loaded, c);
+    // out of range under either key: the error names the field
+    let e = SimConfig::from_json(&old.replace("\"spin\":60.0", "\"spin\":1e9"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("initial.pitch_rate"), "{e}");
+}
+
+#[test]
+fn the_results_mode_is_a_contact_mode_written_as_its_name() {
+    // Results.mode is a ContactMode; JSON (and the HDF5 attribute, by name()) keep the strings
+    let cfg = common::straight_track();
+    for mode in ContactMode::ALL {
+        let r = Results::new(&cfg, mode);
+        assert_eq!(r.mode, mode);
+        let v: serde_json::Value = serde_json::to_value(&r).unwrap();
+        assert_eq!(v["mode"], mode.name());
+        let back: Results = serde_json::from_value(v).unwrap();
+        assert_eq!(back.mode, mode);
+    }
+}

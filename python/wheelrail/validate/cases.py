@@ -19,7 +19,7 @@ from .simulation import (
 
 TV = "test_vectors.md"
 CASES: List[Case] = [
-    Case("hertz", "Hertz contact: semi-axes, approach, peak pressure", "Contact mechanics",
+    Case("hertz", "Hertz contact: semi-axes, penetration, peak pressure", "Contact mechanics",
          "CONTACT `fastsim.inp` case 1 reference output (test_vectors.md); Johnson, Contact "
          "Mechanics, ch. 4 (circle limit)", case_hertz, quick=True),
     Case("kalker_contact", "Kalker coefficients at a/b = 2, ν = 0.28", "Contact mechanics",

@@ -155,7 +155,7 @@ def case_manchester_consistency(ctx: Context) -> CaseResult:
               ref_text="0 (rigid solver)"),
         flag("on-line search: one contact point per wheel at every shift", counts),
     ]
-    # The rigid pose lowered by d: to first order the indentation is d times the vertical
+    # The rigid pose lowered by d: to first order the penetration is d times the vertical
     # component of the contact normal (Eq. 6); the rest is second order in d.
     d, worst_rel, where = 10e-6, 0.0, ""
     for i, y in enumerate(ys):

@@ -23,9 +23,9 @@ def case_hertz(ctx: Context) -> CaseResult:
     res.rows += [
         close("semi-axis a (rolling direction)", h.a, r["a"], "mm", rel_tol=tol, diff_unit="um"),
         close("semi-axis b (lateral)", h.b, r["b"], "mm", rel_tol=tol, diff_unit="um"),
-        close("approach δ", h.approach, r["approach"], "mm", rel_tol=tol, diff_unit="um"),
+        close("penetration δ", h.penetration, r["penetration"], "mm", rel_tol=tol, diff_unit="um"),
         close("peak pressure p_max", h.p_max, r["p_max"], "MPa", rel_tol=tol),
-        close("Hertz constant K = N/δ^1.5", h.stiffness, r["K"], "N/m^1.5", rel_tol=tol),
+        close("Hertz constant K = N/δ^1.5", h.hertz_constant, r["K"], "N/m^1.5", rel_tol=tol),
     ]
     # Circle limit A = B (Johnson ch. 4): a^3 = 3N / (4 E* (A+B)), delta = a^2 (A+B).
     estar = MATERIAL["E"] / (2.0 * (1.0 - MATERIAL["nu"] ** 2))
@@ -35,7 +35,7 @@ def case_hertz(ctx: Context) -> CaseResult:
     res.rows += [
         close("circle A = B = 1 1/m, N = 10 kN: radius a", hc.a, a_ref, "mm", rel_tol=1e-9,
               diff_unit="nm"),
-        close("circle: approach δ = a²(A+B)", hc.approach, a_ref**2 * 2.0 * c, "mm",
+        close("circle: penetration δ = a²(A+B)", hc.penetration, a_ref**2 * 2.0 * c, "mm",
               rel_tol=1e-9, diff_unit="nm"),
         close("circle: b = a", hc.b, a_ref, "mm", rel_tol=1e-9, diff_unit="nm"),
     ]

@@ -17,7 +17,7 @@ MATERIAL: Dict[str, Any] = {"G": 82e9, "nu": 0.28, "E": 209.92e9}
 
 #: test_vectors.md, "Hertz contact": CONTACT fastsim.inp case 1 and its reference output.
 REF_HERTZ: Dict[str, Any] = {"A": 0.8464, "B": 2.406, "N": 82e3, "a": 8.000e-3, "b": 4.000e-3,
-             "approach": 9.266e-5, "p_max": 1223e6, "K": 9.19e10, "rel_tol": 1e-3}
+             "penetration": 9.266e-5, "p_max": 1223e6, "K": 9.19e10, "rel_tol": 1e-3}
 
 #: test_vectors.md, "FASTSIM on a Hertzian ellipse": CONTACT fastsim.inp cases 5 and 6.
 REF_FASTSIM: Dict[str, Any] = {"a": 8e-3, "b": 4e-3, "N": 82e3, "mu": 0.3, "xi": 0.0, "eta": -6.25e-4,

@@ -131,7 +131,7 @@ def case_flange_climb_modes(ctx: Context) -> CaseResult:
     res.rows.append(info("hybrid: samples with exactly one wheel on-line", float(one.sum()),
                          note=f"both on-line: {int(both.sum())} of {len(h.t)}"))
     ok = np.isfinite(h.penetration[:, 1])
-    res.rows.append(close("hybrid: max |indentation used − true overlap|, left wheel",
+    res.rows.append(close("hybrid: max |penetration used − true overlap|, left wheel",
                           float(np.max(np.abs(h.penetration[ok, 1] - h.true_penetration[ok, 1]))),
                           0.0, "um", abs_tol=1e-6, ref_text="0"))
     res.notes.append(
@@ -184,10 +184,10 @@ def case_flange_climb(ctx: Context) -> CaseResult:
     ff = np.nan_to_num(f.contact_angle[:, 1], nan=0.0) > math.radians(5.0)
     okf = ff & np.isfinite(f.penetration[:, 1])
     err = float(np.max(f.penetration[okf, 1] - f.true_penetration[okf, 1])) if okf.any() else float("nan")
-    res.rows.append(within("offline: max (indentation used − true overlap) in flange contact",
+    res.rows.append(within("offline: max (penetration used − true overlap) in flange contact",
                            err, 0.05e-3, None, "mm",
                            ref_text="wrong flange contact (Fig. 9): ≥ 0.05 mm",
-                           tol_text="≥ 0.05 mm (the static tread indentation)"))
+                           tol_text="≥ 0.05 mm (the static tread penetration)"))
     unseen = ~np.isfinite(f.penetration[:, 1]) | (f.n_contacts[:, 1] == 0)
     hidden = float(np.max(f.true_penetration[unseen, 1])) if unseen.any() else 0.0
     t_hidden = float(f.t[unseen][int(np.argmax(f.true_penetration[unseen, 1]))]) if unseen.any() else float("nan")
@@ -235,7 +235,7 @@ def case_flange_climb(ctx: Context) -> CaseResult:
     if not fig9_row.passed:
         bad.append(
             "the offline-only run fails, as in the paper, but differently: in flange contact its "
-            f"table-based indentation is up to {err * 1e3:.2f} mm larger than the true overlap, "
+            f"table-based penetration is up to {err * 1e3:.2f} mm larger than the true overlap, "
             "the excess normal force throws the wheelset up and back toward the track centre, "
             f"and at 0.13 s its wheel is {'off the rail' if f.true_penetration[i13, 1] <= 0 else 'barely in contact'} "
             f"(true overlap {f.true_penetration[i13, 1] * 1e3:.2f} mm) instead of sunk into it. "
@@ -256,7 +256,7 @@ def case_flange_climb(ctx: Context) -> CaseResult:
             ax[1, 0].plot(r.t, r.z * 1e3, color=c, ls=ls, label=mode)
             ax[0, 1].plot(r.t, np.degrees(r.contact_angle[:, 1]), color=c, ls=ls, lw=0.8,
                           label=mode)
-        ax[1, 1].plot(f.t, f.penetration[:, 1] * 1e3, "C3", lw=0.8, label="offline: indentation used")
+        ax[1, 1].plot(f.t, f.penetration[:, 1] * 1e3, "C3", lw=0.8, label="offline: penetration used")
         ax[1, 1].plot(f.t, f.true_penetration[:, 1] * 1e3, "k", lw=0.8, label="offline: true overlap")
         ax[1, 1].plot(h.t, h.true_penetration[:, 1] * 1e3, "C0", lw=0.8, alpha=0.6,
                       label="hybrid: true overlap")

@@ -7,8 +7,8 @@
 //! # Table points
 //! The table was made at x = 0 for the rigid pose (z, roll) of each (y, yaw); its surface
 //! parameters are used at the actual pose (x, y, z, roll, yaw), the longitudinal rail
-//! coordinate shifted by x. The indentation at them is Eq. 6 evaluated there, so on the tread,
-//! where the contact point hardly moves with the small elastic approach, it equals the
+//! coordinate shifted by x. The penetration at them is Eq. 6 evaluated there, so on the tread,
+//! where the contact point hardly moves with the small elastic penetration, it equals the
 //! on-line value to second order in the point's shift. The other quantities at the point
 //! (rolling radius, contact angle, curvatures) are off by first order in that shift; the
 //! hybrid mode therefore corrects the table's tread point by Newton on Eq. 5 at the actual
@@ -55,7 +55,7 @@ use super::switching::hybrid_online;
 /// component \[m/s\]: 2000, far above any rail vehicle; beyond it the input is a diverged run.
 pub const MAX_SPEED: f64 = 2e3;
 
-/// Largest angular rate accepted by [`WheelsetContact::evaluate`] (roll, yaw, axle spin)
+/// Largest angular rate accepted by [`WheelsetContact::evaluate`] (roll, yaw, pitch)
 /// \[rad/s\]: 1e5 (an axle of 0.46 m radius at 2000 m/s spins at 4350 rad/s).
 pub const MAX_RATE: f64 = 1e5;
 
@@ -273,7 +273,7 @@ impl WheelsetContact {
         velocity: &WheelsetVelocity,
         out: &mut ContactForces,
     ) -> Result<(), Error> {
-        self.stats.evaluations += 1;
+        self.stats.contact_evaluations += 1;
         let lookup = match self.mode {
             ContactMode::Online => None,
             _ => {
@@ -376,10 +376,10 @@ impl WheelsetContact {
                 out.curvature_limited[k] |= limited;
                 let n = Vector3::from(patch.creepages.normal);
                 let at = Vector3::from(p.position) - n * (0.5 * p.penetration);
-                let f = Vector3::from(patch.force_tr);
+                let f = Vector3::from(patch.force);
                 force += f;
                 moment += (at - frame.center).cross(&f);
-                moment += n * patch.creep.mz;
+                moment += n * patch.creep_forces.mz;
                 if !out.wheels[k].is_full() {
                     out.wheels[k].push(patch);
                 }

@@ -6,19 +6,21 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Which contact search the element uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+/// Which contact search the element uses. The default is [`Hybrid`](Self::Hybrid), the
+/// paper's method (and the default mode of a Python `wheelrail.simulate` run).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ContactMode {
     /// On-line search every evaluation: nodal detection of every contact (tread and flange)
     /// refined by Newton (Sugiyama & Suda 2009, Sec. 3.1).
     Online,
-    /// Contact table only: points from the rigid table, indentation by Eq. 6 at the table's
+    /// Contact table only: points from the rigid table, penetration by Eq. 6 at the table's
     /// surface parameters, Hertz force (the classic method; Sec. 3.2).
     Offline,
     /// The paper's method (Sec. 3.3): the table on the tread; the Newton search seeded by the
     /// table once the table's contact angle passes the threshold or its second-point gap says a
     /// second contact is near.
+    #[default]
     Hybrid,
 }
 

@@ -3,7 +3,7 @@
 //!
 //! 1. **creepages** ξ, η, φ from the wheelset's velocities (Eq. 3, [`creepages`]), with the
 //!    rolling speed V = |vx| (at least 0.01 m/s) as reference;
-//! 2. **indentation rate** $\dot\delta = -\mathbf n\cdot\dot{\mathbf r}^w_P$ of the wheel's
+//! 2. **penetration rate** $\dot\delta = -\mathbf n\cdot\dot{\mathbf r}^w_P$ of the wheel's
 //!    material point at the patch centre (the rail is fixed);
 //! 3. **Hertz**: relative curvatures A, B from the rolling radius, contact angle and profile
 //!    curvatures ([`limited_curvatures`]), the Hertz constant K, the normal force
@@ -12,7 +12,7 @@
 //!
 //! and the force $N\mathbf n + F_x\mathbf t_x + F_y\mathbf t_y$ (track frame) with the spin
 //! moment $M_z\mathbf n$, acting on the wheel at the patch centre, the point half the
-//! indentation below the wheel's contact point.
+//! penetration below the wheel's contact point.
 //!
 //! # Curvatures
 //! [`limited_curvatures`]: the relative curvatures of Hertz (A, B) are those of
@@ -54,9 +54,9 @@ pub struct PatchForces {
     /// Creepages and contact frame.
     pub creepages: Creepages,
     /// Creep forces on the wheel, contact frame.
-    pub creep: CreepForces,
+    pub creep_forces: CreepForces,
     /// Total contact force on the wheel, track frame \[N\].
-    pub force_tr: [f64; 3],
+    pub force: [f64; 3],
 }
 
 /// Relative curvatures (A, B) [1/m] fed to Hertz at a point with rolling radius
@@ -141,7 +141,7 @@ impl PatchModel {
         let p = point;
         let speed = velocity.linear[0].abs().max(MIN_CREEP_SPEED);
         let cr = creepages(frame, yaw, velocity, p, speed)?;
-        // indentation rate: the wheel material point moves into the rail along -n
+        // penetration rate: the wheel material point moves into the rail along -n
         let n = Vector3::from(p.normal);
         let at = Vector3::from(p.position) - n * (0.5 * p.penetration);
         let omega = velocity.angular(frame, yaw);
@@ -159,22 +159,22 @@ impl PatchModel {
         let k = shape.hertz_constant(&self.material);
         let nf = self.law.eval(k, p.penetration, rate)?;
         let hertz = shape.contact_from_force(nf.force, &self.material)?;
-        let creep = if nf.force > 0.0 && hertz.a > 0.0 {
+        let creep_forces = if nf.force > 0.0 && hertz.a > 0.0 {
             self.creep.creep_forces(&CreepInput {
                 a: hertz.a,
                 b: hertz.b,
                 xi: cr.xi,
                 eta: cr.eta,
-                phi: cr.phi,
+                spin: cr.spin,
                 normal_force: nf.force,
-                mu: self.friction,
+                friction: self.friction,
                 shear_modulus: self.material.shear_modulus(),
                 poisson: self.material.poisson(),
             })?
         } else {
             CreepForces::default()
         };
-        let force = cr.to_track(creep.fx, creep.fy, nf.force);
+        let force = cr.to_track(creep_forces.fx, creep_forces.fy, nf.force);
         Ok((
             PatchForces {
                 point: *p,
@@ -183,8 +183,8 @@ impl PatchModel {
                 hertz,
                 shape,
                 creepages: cr,
-                creep,
-                force_tr: force.into(),
+                creep_forces,
+                force: force.into(),
             },
             limited,
         ))

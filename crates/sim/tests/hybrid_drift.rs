@@ -5,9 +5,9 @@
 //! The reference is the online mode (nodal detection plus Newton at every evaluation). The
 //! hybrid's table points are corrected by Newton on Eq. 5 on the tread and searched by Newton
 //! on-line elsewhere, so both modes use the same Eq. 5 points up to Newton's 1e-12 tolerance.
-//! Achieved (commit of this test, `cargo run --release -p wheelrail-sim --example
-//! hybrid_drift`), max |dy| and |dz| over the six variants: 4.8e-14 m (ψ0 = +20 mrad), the
-//! others 3e-16 to 4.5e-14 m. Bound 1e-12 m: twenty times the worst, the size of Newton's
+//! Achieved (`cargo run --release -p wheelrail-sim --example hybrid_drift`, after the contact
+//! element moved into core, issue 12), max |dy| and |dz| over the six variants: 4.1e-14 m
+//! (ψ0 = +20 mrad), the others 3e-16 to 3.3e-14 m. Bound 1e-12 m: twenty times the worst, the size of Newton's
 //! tolerance, and far below the issue's 0.05 mm. Without the tread correction the same
 //! variants drift by 3.6e-7 to 7.8e-6 m.
 //!

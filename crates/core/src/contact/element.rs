@@ -42,7 +42,7 @@ use crate::geometry::{ContactGeometry, WheelsetFrame, WheelsetPose};
 use crate::search::newton::{contact_point_at, robust_contact};
 use crate::search::point::ContactPoint;
 use crate::search::{ContactSearch, SurfaceParams, WheelContacts, WheelsetVelocity};
-use crate::table::{ContactTable, LookupCache};
+use crate::table::{ContactTable, LookupCache, TableLookup};
 use crate::units::Side;
 
 use super::forces::{ContactForces, ContactStats};
@@ -86,6 +86,8 @@ pub struct WheelsetContact {
     patch: PatchModel,
     params: ContactParams,
     points: WheelContacts,
+    /// The table modes' lookup result of the evaluation under way (scratch, not carried).
+    lookup: TableLookup,
     /// Two sets of carried state: `carried[current]` from the previous evaluation (read), the
     /// other written by the evaluation under way and made current when it succeeds (no copy).
     carried: [Carried; 2],
@@ -106,7 +108,7 @@ pub struct WheelsetContact {
 #[derive(Clone, Debug, Default, PartialEq)]
 struct Carried {
     /// Each wheel's points: extra seeds for the hybrid's Newton search (a tread point still
-    /// loaded while the table already says flange).
+    /// loaded while the table already says flange); kept in the hybrid mode only.
     points: [WheelContacts; 2],
     /// Each wheel's table seeds of a seeded on-line evaluation, as (seed `s_wheel`,
     /// `s_wheel` of the point it converged to) \[m\]: a table seed that has hardly moved
@@ -159,6 +161,7 @@ impl WheelsetContact {
             patch: PatchModel::new(params)?,
             params: params.clone(),
             points: WheelContacts::new(),
+            lookup: TableLookup::blank(),
             carried: [Carried::default(), Carried::default()],
             current: 0,
             previous_x: 0.0,
@@ -274,89 +277,93 @@ impl WheelsetContact {
         out: &mut ContactForces,
     ) -> Result<(), Error> {
         self.stats.contact_evaluations += 1;
-        let lookup = match self.mode {
-            ContactMode::Online => None,
-            _ => {
-                let table = self.table.as_ref().expect("checked in new");
-                let lk = table.lookup(pose.y, pose.yaw, &mut self.cache)?;
-                if lk.clamped && self.params.table_exit == TableExit::Error {
-                    let (ys, ws) = (table.y(), table.yaw());
-                    return Err(ElementError::OutsideTable {
-                        y: pose.y,
-                        yaw: pose.yaw,
-                        y_min: ys[0],
-                        y_max: ys[ys.len() - 1],
-                        yaw_min: ws[0],
-                        yaw_max: ws[ws.len() - 1],
-                    }
-                    .into());
+        // The table modes look up into the element's own buffer: a `TableLookup` is about
+        // 550 bytes, and returning it by value cost three copies per call.
+        let uses_table = self.mode != ContactMode::Online;
+        if uses_table {
+            let table = self.table.as_deref().expect("checked in new");
+            table.lookup_into(
+                pose.y,
+                pose.yaw,
+                table.policy(),
+                &mut self.cache,
+                &mut self.lookup,
+            )?;
+            if self.lookup.clamped && self.params.table_exit == TableExit::Error {
+                let (ys, ws) = (table.y(), table.yaw());
+                return Err(ElementError::OutsideTable {
+                    y: pose.y,
+                    yaw: pose.yaw,
+                    y_min: ys[0],
+                    y_max: ys[ys.len() - 1],
+                    yaw_min: ws[0],
+                    yaw_max: ws[ws.len() - 1],
                 }
-                Some(lk)
+                .into());
             }
-        };
-        out.clamped = lookup.as_ref().is_some_and(|lk| lk.clamped);
+        }
+        let clamped = uses_table && self.lookup.clamped;
+        out.clamped = clamped;
         out.curvature_limited = [false; 2];
         let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
         // Hybrid switching: per wheel (the paper's rule) or per wheelset, see `switching`.
-        let hybrid = match (&self.mode, &lookup) {
-            (ContactMode::Hybrid, Some(lk)) => {
-                hybrid_online(lk, pose.z, pose.roll, &self.params.hybrid)
-            }
-            _ => [false; 2],
+        let hybrid = if self.mode == ContactMode::Hybrid {
+            hybrid_online(&self.lookup, pose.z, pose.roll, &self.params.hybrid)
+        } else {
+            [false; 2]
         };
         for side in Side::BOTH {
             let k = side.index();
             out.wheels[k].clear();
             self.carried[1 - self.current].resolved[k].clear();
-            let online = match (&self.mode, &lookup) {
-                (ContactMode::Online, _) => {
+            let online = if uses_table {
+                let w = &self.lookup.contact.wheels[k];
+                let near_second = w.second_gap() < self.params.hybrid.second_gap_threshold;
+                let (primary, second) = (w.primary, w.second);
+                let go_online = hybrid[k];
+                self.points.clear();
+                if go_online && clamped {
+                    // outside the table: its point is no guess at all
+                    self.stats.fallbacks += 1;
                     self.search
                         .wheel_contacts(side, frame, &mut self.points)
                         .map_err(|e| wheel_err(side, e))?;
-                    true
-                }
-                (mode, Some(lk)) => {
-                    let w = &lk.contact.wheels[k];
-                    let near_second = w.second_gap() < self.params.hybrid.second_gap_threshold;
-                    let go_online = hybrid[k];
-                    self.points.clear();
-                    if go_online && lk.clamped {
-                        // outside the table: its point is no guess at all
-                        self.stats.fallbacks += 1;
-                        self.search
-                            .wheel_contacts(side, frame, &mut self.points)
-                            .map_err(|e| wheel_err(side, e))?;
-                    } else if go_online {
-                        let (primary, second) = (w.primary, w.second);
-                        match self.params.hybrid.seeding {
-                            Seeding::Table => self.table_seeded_online(
-                                side,
-                                frame,
-                                pose.x,
-                                primary,
-                                second,
-                                near_second,
-                            )?,
-                            Seeding::Previous => self.previous_seeded_online(
-                                side,
-                                frame,
-                                pose.x,
-                                primary,
-                                second,
-                                near_second,
-                            )?,
-                        }
-                    } else {
-                        let correct =
-                            *mode == ContactMode::Hybrid && self.params.hybrid.tread_newton;
-                        self.table_points(side, frame, pose.x, w.primary, w.second, correct);
+                } else if go_online {
+                    match self.params.hybrid.seeding {
+                        Seeding::Table => self.table_seeded_online(
+                            side,
+                            frame,
+                            pose.x,
+                            primary,
+                            second,
+                            near_second,
+                        )?,
+                        Seeding::Previous => self.previous_seeded_online(
+                            side,
+                            frame,
+                            pose.x,
+                            primary,
+                            second,
+                            near_second,
+                        )?,
                     }
-                    go_online
+                } else {
+                    let correct =
+                        self.mode == ContactMode::Hybrid && self.params.hybrid.tread_newton;
+                    self.table_points(side, frame, pose.x, primary, second, correct);
                 }
-                (_, None) => unreachable!("the table modes have a lookup"),
+                go_online
+            } else {
+                self.search
+                    .wheel_contacts(side, frame, &mut self.points)
+                    .map_err(|e| wheel_err(side, e))?;
+                true
             };
             out.online[k] = online;
-            self.carried[1 - self.current].points[k].clone_from(&self.points);
+            if self.mode == ContactMode::Hybrid {
+                // only the hybrid's seeded searches read the previous points
+                self.carried[1 - self.current].points[k].clone_from(&self.points);
+            }
             if online {
                 self.stats.online_wheel_evaluations += 1;
                 self.stats.online_per_wheel[k] += 1;

@@ -251,6 +251,42 @@ fn totals_are_the_sum_of_the_patches_about_the_centre() {
 }
 
 #[test]
+fn online_and_offline_results_do_not_depend_on_the_history() {
+    // The docs say only the hybrid mode carries state that changes a result (its previous
+    // points): a pose evaluated by a fresh element and at the end of the walk onto the flange
+    // and back gives bit-identical forces in the online and offline modes.
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let poses = walk(&table);
+    let probe = pose(&table, 30.0, 0.009, 0.002, 20e-6); // on the left flange
+    for mode in [ContactMode::Online, ContactMode::Offline] {
+        let new = || {
+            WheelsetContact::new(
+                mode,
+                geom.clone(),
+                Some(table.clone()),
+                &ContactParams::default(),
+            )
+            .unwrap()
+        };
+        let (mut fresh, mut walked) = (new(), new());
+        let (mut a, mut b) = (ContactForces::default(), ContactForces::default());
+        fresh.evaluate(&probe, &velocity(), &mut a).unwrap();
+        for p in &poses {
+            walked.evaluate(p, &velocity(), &mut b).unwrap();
+        }
+        walked.evaluate(&probe, &velocity(), &mut b).unwrap();
+        assert!(
+            !b.wheels[1].is_empty(),
+            "{mode:?}: no left contact at the probe"
+        );
+        assert_eq!(a.force, b.force, "{mode:?}");
+        assert_eq!(a.moment, b.moment, "{mode:?}");
+        assert_eq!(a.wheels, b.wheels, "{mode:?}");
+    }
+}
+
+#[test]
 fn bad_input_is_named_and_leaves_the_element_as_it_was() {
     let geom = geometry(1.435);
     let table = table(&geom);

@@ -29,9 +29,10 @@ pub const MAX_BATCH_ROWS: usize = 10_000_000;
 /// The wheel/rail contact element of one wheelset (Sugiyama & Suda 2009): give it the pose
 /// and velocities, it returns the contact forces of both wheels, from the on-line search
 /// (``mode="online"``), the contact table (``"offline"``) or, per wheel, whichever the hybrid
-/// rule picks (``"hybrid"``). The element remembers each wheel's previous points (seeds of
-/// the next search): successive calls should follow one trajectory, as in a time
-/// integration; ``reset()`` forgets them.
+/// rule picks (``"hybrid"``). In the hybrid mode the element remembers each wheel's previous
+/// points (seeds of the next on-line search): successive calls should follow one trajectory,
+/// as in a time integration; ``reset()`` forgets them. The online and offline modes carry
+/// no state that changes a result.
 #[pyclass(name = "WheelsetContact", module = "wheelrail")]
 pub struct PyWheelsetContact(WheelsetContact);
 

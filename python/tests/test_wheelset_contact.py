@@ -93,7 +93,8 @@ def test_batch_equals_calls_in_order(flange_climb):
     assert p.normal_force > 0 and p.hertz.a > 0 and p.penetration > 0
     xi, eta, spin = p.creepages
     assert all(map(math.isfinite, (xi, eta, spin, p.creep_forces.fx, p.penetration_rate)))
-    assert p.point.contact_angle == pytest.approx(p.point.contact_angle)
+    # DESIGN.md: contact angles are positive up to the flange angle (65-70 deg)
+    assert 0.0 <= p.point.contact_angle < math.radians(75.0)
 
 
 def test_only_the_flanging_wheel_goes_online_with_the_wheel_rule():

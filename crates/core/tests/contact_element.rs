@@ -287,6 +287,103 @@ fn online_and_offline_results_do_not_depend_on_the_history() {
 }
 
 #[test]
+fn the_moment_is_the_patch_forces_about_the_centre_rebuilt_here() {
+    // Independent of the element's own sum: each patch force acts at the middle of the
+    // overlap (the contact point moved back along its normal by half the penetration), the
+    // moment about the wheelset centre is (point - centre) x force, plus the spin moment Mz
+    // about the patch normal. A tread pose and two poses on the left flange, both wheels
+    // loaded. Tolerance: round-off of a few products of 1e4 N and 1 m.
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let mut c =
+        WheelsetContact::new(ContactMode::Online, geom, None, &ContactParams::default()).unwrap();
+    let mut out = ContactForces::default();
+    for (y, yaw) in [(0.002, 0.001), (0.0085, 0.004), (0.009, -0.003)] {
+        c.evaluate(&pose(&table, 0.0, y, yaw, 30e-6), &velocity(), &mut out)
+            .unwrap();
+        let centre = c.frame().center;
+        let mut m = [0.0f64; 3];
+        let mut scale = 0.0f64;
+        for p in out.wheels.iter().flatten() {
+            let n = p.creepages.normal;
+            let at: [f64; 3] =
+                std::array::from_fn(|i| p.point.position[i] - 0.5 * p.point.penetration * n[i]);
+            let r: [f64; 3] = std::array::from_fn(|i| at[i] - centre[i]);
+            let f = p.force;
+            let cross = [
+                r[1] * f[2] - r[2] * f[1],
+                r[2] * f[0] - r[0] * f[2],
+                r[0] * f[1] - r[1] * f[0],
+            ];
+            for i in 0..3 {
+                m[i] += cross[i] + n[i] * p.creep_forces.mz;
+            }
+            scale = scale.max(f.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+        }
+        assert!(scale > 1e3, "no load at y = {y}");
+        for i in 0..3 {
+            assert!(
+                (m[i] - out.moment[i]).abs() <= 1e-12 * scale,
+                "y = {y}: moment[{i}] {} N m, rebuilt {} N m",
+                out.moment[i],
+                m[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn a_left_wheel_failure_after_the_right_wheel_leaves_no_trace() {
+    // The right wheel is evaluated first and writes its carried points; the left wheel's patch
+    // then fails. Crawling at 1 cm/s while sinking at 40 m/s gives the left flange (contact
+    // angle ~60 deg) a lateral creepage of about 40 sin(60 deg) / 0.01 = 3.5e3, beyond
+    // FASTSIM's range of 1e3, while the right tread (a few degrees) stays inside it.
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let poses = walk(&table);
+    let mut c = WheelsetContact::new(
+        ContactMode::Hybrid,
+        geom.clone(),
+        Some(table.clone()),
+        &ContactParams::default(),
+    )
+    .unwrap();
+    let mut out = ContactForces::default();
+    for p in &poses[..40] {
+        c.evaluate(p, &velocity(), &mut out).unwrap();
+    }
+    let flange = poses[40];
+    c.evaluate(&flange, &velocity(), &mut out).unwrap();
+    assert!(
+        out.online[1] && !out.online[0],
+        "the left wheel alone on-line"
+    );
+    let before = c.clone();
+    let (seeds, stats) = (c.seeds(), *c.stats());
+    let sinking = WheelsetVelocity {
+        linear: [0.01, 0.0, -40.0],
+        roll_rate: 0.0,
+        yaw_rate: 0.0,
+        pitch_rate: 0.01 / 0.46,
+    };
+    match c.evaluate(&flange, &sinking, &mut out) {
+        Err(Error::Element(ElementError::Wheel { side, .. })) => assert_eq!(side, "left"),
+        other => panic!("expected a left-wheel error, got {other:?}"),
+    }
+    assert_eq!(c.seeds(), seeds);
+    assert_eq!(*c.stats(), stats);
+    // and the next evaluations are those of the element that never saw the failure
+    let mut twin = before;
+    let mut out_twin = ContactForces::default();
+    for p in &poses[41..] {
+        c.evaluate(p, &velocity(), &mut out).unwrap();
+        twin.evaluate(p, &velocity(), &mut out_twin).unwrap();
+        assert_eq!(out.force, out_twin.force);
+        assert_eq!(out.wheels, out_twin.wheels);
+    }
+}
+
+#[test]
 fn bad_input_is_named_and_leaves_the_element_as_it_was() {
     let geom = geometry(1.435);
     let table = table(&geom);

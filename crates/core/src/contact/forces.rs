@@ -65,8 +65,8 @@ pub struct ContactStats {
     /// Hybrid tread points corrected by Newton ([`HybridParams::tread_newton`](super::HybridParams::tread_newton)).
     #[serde(default)]
     pub tread_corrections: u64,
-    /// Tread corrections that failed or moved the point beyond the merge distance (the table
-    /// point was used as it is).
+    /// Tread corrections that failed or moved the point by the table's jump threshold or more
+    /// along the wheel profile (the table point was used as it is).
     #[serde(default)]
     pub tread_correction_failures: u64,
 }

@@ -33,8 +33,11 @@ use wheelrail_core::error::{ParamError, ensure_non_negative, ensure_param, ensur
 use wheelrail_core::geometry::{WheelsetFrame, WheelsetPose};
 use wheelrail_core::search::WheelsetVelocity;
 
-/// Number of state variables: 6 positions and 6 velocities.
-pub const STATE_LEN: usize = 12;
+/// Number of degrees of freedom (x, y, z, yaw, roll, pitch).
+pub const N_DOF: usize = 6;
+
+/// Number of state variables: the [`N_DOF`] positions, then their rates.
+pub const STATE_LEN: usize = 2 * N_DOF;
 
 /// Names of the state variables, in order, with their units (for errors and files).
 pub const STATE_NAMES: [&str; STATE_LEN] = [
@@ -334,11 +337,11 @@ mod tests {
         // totals), far below a wrong gyroscopic term (~Iyy θ̇ ψ̇ φ̇ = 600 J/s here)
         let h = 1e-6;
         let (mut qp, mut qm) = (q, q);
-        for i in 0..6 {
-            qp[i] += h * q[6 + i];
-            qp[6 + i] += h * acc[i];
-            qm[i] -= h * q[6 + i];
-            qm[6 + i] -= h * acc[i];
+        for i in 0..N_DOF {
+            qp[i] += h * q[N_DOF + i];
+            qp[N_DOF + i] += h * acc[i];
+            qm[i] -= h * q[N_DOF + i];
+            qm[N_DOF + i] -= h * acc[i];
         }
         let de = (kinetic_energy(&body(), &qp) - kinetic_energy(&body(), &qm)) / (2.0 * h);
         let e = kinetic_energy(&body(), &q);

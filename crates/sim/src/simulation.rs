@@ -163,9 +163,10 @@ impl OdeSystem for WheelsetSystem {
     fn rhs(&mut self, t: f64, q: &State, dq: &mut State) -> Result<(), SimError> {
         let (loads, frame) = self.loads(t, q)?;
         let acc = model::accelerations(&self.cfg.body, q, &frame, &loads);
-        for i in 0..6 {
-            dq[i] = q[6 + i];
-            dq[6 + i] = acc[i];
+        // the positions' rates are the velocities, the velocities' the accelerations
+        for i in 0..model::N_DOF {
+            dq[i] = q[model::N_DOF + i];
+            dq[model::N_DOF + i] = acc[i];
         }
         Ok(())
     }

@@ -470,6 +470,7 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
     prail = wr.ParametricRail.uic60()
     pose0, vel0 = (0.0, 0.0, -2e-5, 0.0, 0.0), (30.0, 0.0, 0.0, 0.0, 0.0, 65.0)  # pressed 20 um
     forces = wr.WheelsetContact(ws, tr, "hybrid", table).evaluate(pose0, vel0)
+    seeds0 = wr.WheelsetContact(ws, tr, "hybrid", table).seeds()
     s_w = wheel.s[::4].copy()
     s_r = rail.s[::4].copy()
 
@@ -494,6 +495,7 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
         "SimConfig": make_cfg,
         "Results": lambda: results,
         "WheelsetContact": lambda: wr.WheelsetContact(ws, tr, "hybrid", table),
+        "WheelsetContactSeeds": lambda: seeds0,
         "ContactForces": lambda: forces,
         "ContactPatch": lambda: forces.left[0],
     }
@@ -571,6 +573,7 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
         "WheelsetContact.__new__": dict(wheelset=ws, track=tr, table=table),
         "WheelsetContact.from_config": dict(config=cfg, mode="online"),
         "WheelsetContact.evaluate": dict(pose=pose0, velocity=vel0),
+        "WheelsetContact.restore_seeds": dict(seeds=seeds0),
         "WheelsetContact.evaluate_batch": dict(poses=np.array([pose0] * 3),
                                                velocities=np.array([vel0] * 3)),
     }

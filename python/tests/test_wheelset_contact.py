@@ -97,6 +97,34 @@ def test_batch_equals_calls_in_order(flange_climb):
     assert 0.0 <= p.point.contact_angle < math.radians(75.0)
 
 
+def test_restored_seeds_undo_a_trial_evaluation(flange_climb):
+    # An integrator's trial stage (here a pose 1 mm further left, on the flange) between
+    # two samples: with seeds() before and restore_seeds() after it, the element goes on
+    # exactly as a twin that never saw the trial (bit-identical), counters included.
+    cfg, table = flange_climb
+    res = wr.simulate(cfg, mode="hybrid", t_end=T_END, table=table)
+    poses, vel = states(res)
+    el = wr.WheelsetContact.from_config(cfg, mode="hybrid", table=table)
+    twin = wr.WheelsetContact.from_config(cfg, mode="hybrid", table=table)
+    k = int(np.argmax(res.t >= 0.1))  # just before the jump
+    el.evaluate_batch(poses[:k], vel[:k])
+    twin.evaluate_batch(poses[:k], vel[:k])
+    saved = el.seeds()
+    assert saved == twin.seeds()
+    trial = poses[k] + np.array([0.0, 1e-3, 0.0, 0.0, 0.0])
+    el.evaluate(trial, vel[k])
+    changed = el.seeds() != saved
+    el.restore_seeds(saved)
+    assert el.seeds() == saved and el.stats == twin.stats
+    a = el.evaluate_batch(poses[k:], vel[k:])
+    b = twin.evaluate_batch(poses[k:], vel[k:])
+    for key in a:
+        np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+    assert changed, "the trial left the seeds as they were: the test shows nothing"
+    with pytest.raises(TypeError):
+        el.restore_seeds("not seeds")
+
+
 def test_only_the_flanging_wheel_goes_online_with_the_wheel_rule():
     ws = wr.Wheelset(wr.WheelProfile.builtin("S1002"), 0.46, 1.360)
     tr = wr.Track(wr.RailProfile.builtin("UIC60"), 1.435, 1 / 40)

@@ -93,9 +93,9 @@ _SIM_ALL = ["SimConfig", "Results", "simulate", "simulation_table", "scenarios"]
 # --- end simulation ---
 
 # --- contact element ---
-from ._core import WheelsetContact, ContactForces, ContactPatch  # noqa: F401
+from ._core import WheelsetContact, WheelsetContactSeeds, ContactForces, ContactPatch  # noqa: F401
 
-_CONTACT_ALL = ["WheelsetContact", "ContactForces", "ContactPatch"]
+_CONTACT_ALL = ["WheelsetContact", "WheelsetContactSeeds", "ContactForces", "ContactPatch"]
 # --- end contact element ---
 
 __all__ = [

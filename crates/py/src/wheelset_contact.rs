@@ -10,7 +10,7 @@ use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayLike2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use wheelrail_core::contact::{
-    ContactForces, ContactMode, ContactParams, PatchForces, WheelsetContact,
+    ContactForces, ContactMode, ContactParams, PatchForces, SeedState, WheelsetContact,
 };
 use wheelrail_core::search::WheelsetVelocity;
 use wheelrail_core::{Side, WheelsetPose};
@@ -21,6 +21,13 @@ use crate::geometry::{PyTrack, PyWheelset, geometry_for};
 use crate::mechanics::{PyCreepForces, PyHertzContact};
 use crate::sim::PySimConfig;
 use crate::table::PyContactTable;
+
+/// What a `WheelsetContact` carries from one evaluation to the next, saved by its
+/// ``seeds()`` for its ``restore_seeds()``. Opaque; two are equal when they hold the same
+/// state.
+#[pyclass(name = "WheelsetContactSeeds", module = "wheelrail", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyWheelsetContactSeeds(SeedState);
 
 /// Largest number of rows of one `evaluate_batch` call (each row's results take about
 /// 200 bytes).
@@ -132,8 +139,9 @@ fn rows(name: &str, a: &PyArrayLike2<'_, f64, AllowTypeChange>, cols: usize) -> 
 #[pymethods]
 impl PyWheelsetContact {
     /// The element for ``wheelset`` on ``track``. ``table`` (a ``ContactTable`` made for
-    /// them) is required by the offline and hybrid modes. The keywords override the defaults
-    /// of ``wheelrail.SimConfig`` (steel, FASTSIM, undamped Hertz, the paper's hybrid rule):
+    /// them) is required by the offline and hybrid modes. The keywords override the contact
+    /// defaults (friction 0.3, steel, FASTSIM, undamped Hertz, the paper's hybrid rule; a
+    /// scenario's own contact parameters come with ``from_config``):
     /// ``friction`` μ [-], ``switching`` ("wheel" | "wheelset"), ``seeding`` ("table" |
     /// "previous"), ``tread_newton``, ``table_exit`` ("clamp" | "error"),
     /// ``angle_threshold`` \[rad\], ``second_gap_threshold`` \[m\], ``pose_tolerance`` \[m\].
@@ -226,6 +234,21 @@ impl PyWheelsetContact {
     /// Forgets the previous points and zeroes the counters (a new trajectory).
     fn reset(&mut self) {
         self.0.reset();
+    }
+
+    /// A copy of what the next evaluation depends on (the hybrid's previous points and
+    /// resolved seeds, the table lookup's cell) and the counters, as an opaque
+    /// ``WheelsetContactSeeds``: save it before a trial evaluation (a rejected step, an
+    /// integrator's side stage, a recorded sample) and give it to ``restore_seeds`` after,
+    /// so that the trial leaves no trace.
+    fn seeds(&self) -> PyWheelsetContactSeeds {
+        PyWheelsetContactSeeds(self.0.seeds())
+    }
+
+    /// Restores a state saved by ``seeds()`` of an element of the same mode, geometry and
+    /// table.
+    fn restore_seeds(&mut self, seeds: &PyWheelsetContactSeeds) {
+        self.0.restore_seeds(&seeds.0);
     }
 
     /// Contact forces at ``pose`` = (x, y, z, roll, yaw) \[m, rad\] moving at ``velocity`` =
@@ -517,6 +540,7 @@ impl PyContactPatch {
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyWheelsetContact>()?;
+    m.add_class::<PyWheelsetContactSeeds>()?;
     m.add_class::<PyContactForces>()?;
     m.add_class::<PyContactPatch>()?;
     Ok(())

@@ -342,6 +342,65 @@ pub enum ElementError {
     },
 }
 
+/// A track alignment that cannot be built or queried
+/// ([`Alignment`](crate::geometry::alignment::Alignment)).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AlignmentError {
+    /// No segments.
+    #[error("an alignment needs at least one segment")]
+    Empty,
+    /// More segments than [`MAX_SEGMENTS`](crate::geometry::alignment::MAX_SEGMENTS).
+    #[error("{n} segments; at most {max}")]
+    TooMany {
+        /// Segments given.
+        n: usize,
+        /// The limit.
+        max: usize,
+    },
+    /// A segment's number out of range.
+    #[error("segment {index} ({kind}): {source}")]
+    Segment {
+        /// Index of the segment (0 for the arguments of `Alignment::curve`).
+        index: usize,
+        /// `"straight"`, `"arc"`, `"transition"` or `"curve"`.
+        kind: &'static str,
+        /// The parameter and its valid range.
+        source: ParamError,
+    },
+    /// Two transitions meet: a transition ramps between a straight or an arc on each side.
+    #[error(
+        "segment {index} (transition) meets another transition; a transition ramps between \
+         the straights or arcs on each side of it"
+    )]
+    TransitionPlacement {
+        /// Index of the transition.
+        index: usize,
+    },
+    /// Two straights or arcs meet with different cant: a step in the rail height.
+    #[error(
+        "segments {} and {index} do not join at s = {s} m: the cant angle steps from {from} rad \
+         to {to} rad; put a transition between them to ramp it", index - 1
+    )]
+    CantStep {
+        /// Index of the second segment.
+        index: usize,
+        /// Where they meet \[m\].
+        s: f64,
+        /// Signed cant before \[rad\].
+        from: f64,
+        /// Signed cant after \[rad\].
+        to: f64,
+    },
+    /// A track coordinate outside the alignment.
+    #[error("s = {s} m is outside the alignment, which runs over [0, {length}] m")]
+    Outside {
+        /// The coordinate asked for \[m\].
+        s: f64,
+        /// The alignment's length \[m\].
+        length: f64,
+    },
+}
+
 /// Umbrella error of this crate.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
@@ -366,6 +425,9 @@ pub enum Error {
     /// A contact element failure.
     #[error(transparent)]
     Element(#[from] ElementError),
+    /// A track alignment problem.
+    #[error(transparent)]
+    Alignment(#[from] AlignmentError),
     /// The computation was stopped through its [`CancelFlag`](crate::CancelFlag).
     #[error("interrupted: {0}")]
     Interrupted(&'static str),

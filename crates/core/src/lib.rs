@@ -52,8 +52,8 @@ pub use analysis::{
 pub use cancel::CancelFlag;
 pub use contact::{ContactForces, ContactMode, ContactParams, WheelsetContact};
 pub use error::{
-    ContactError, ElementError, Error, FileFormatError, NameError, ParamError, ProfileError,
-    Result, TableError,
+    AlignmentError, ContactError, ElementError, Error, FileFormatError, NameError, ParamError,
+    ProfileError, Result, TableError,
 };
 pub use geometry::{ContactGeometry, RailOffset, Track, Wheelset, WheelsetFrame, WheelsetPose};
 pub use mechanics::creep::fastsim::{

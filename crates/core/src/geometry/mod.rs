@@ -50,11 +50,13 @@
 //! Outside these limits the searches return a [`ParamError`] naming the coordinate and its
 //! range instead of a meaningless result.
 
+pub mod alignment;
 mod frame;
 pub mod section;
 mod track;
 mod wheelset;
 
+pub use alignment::{Alignment, AlignmentPoint, CurveDirection, Segment, balanced_cant};
 pub use frame::{
     MAX_LATERAL_SHIFT, MAX_ROLL, MAX_TRACK_X, MAX_VERTICAL, MAX_YAW, WheelsetFrame, WheelsetPose,
 };

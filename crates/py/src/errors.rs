@@ -392,6 +392,8 @@ impl From<PyWrError> for PyErr {
                 ..
             }) => raise(py, Kind::OutOfRange, msg),
             ce::Error::Element(ce::ElementError::Wheel { .. }) => raise(py, Kind::Convergence, msg),
+            // a bad segment, a cant step, a track coordinate outside: all bad input
+            ce::Error::Alignment(_) => raise(py, Kind::OutOfRange, msg),
             ce::Error::Io { .. } => PyOSError::new_err(msg),
             ce::Error::Interrupted(_) => PyKeyboardInterrupt::new_err(msg),
         })
@@ -472,6 +474,10 @@ mod tests {
         assert_eq!(
             class_of(PyWrError(ce::Error::Interrupted("test"))),
             "KeyboardInterrupt"
+        );
+        assert_eq!(
+            class_of(PyWrError(ce::Error::Alignment(ce::AlignmentError::Empty))),
+            "OutOfRangeError"
         );
     }
 

@@ -496,6 +496,7 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
         "Results": lambda: results,
         "WheelsetContact": lambda: wr.WheelsetContact(ws, tr, "hybrid", table),
         "WheelsetContactSeeds": lambda: seeds0,
+        "Alignment": lambda: wr.Alignment.curve(300.0, 0.05, 40.0, 10.0, 100.0),
         "ContactForces": lambda: forces,
         "ContactPatch": lambda: forces.left[0],
     }
@@ -574,6 +575,10 @@ def _sweep():  # noqa: C901  (one flat driver reads best)
         "WheelsetContact.from_config": dict(config=cfg, mode="online"),
         "WheelsetContact.evaluate": dict(pose=pose0, velocity=vel0),
         "WheelsetContact.restore_seeds": dict(seeds=seeds0),
+        "Alignment.curve": dict(radius=300.0),
+        "Alignment.from_segments": dict(segments=[{"kind": "straight", "length": 10.0}]),
+        "Alignment.balanced_cant": dict(speed=30.0, radius=600.0),
+        "Alignment.at": dict(s=np.linspace(0.0, 100.0, 5)),
         "WheelsetContact.evaluate_batch": dict(poses=np.array([pose0] * 3),
                                                velocities=np.array([vel0] * 3)),
     }

@@ -47,6 +47,7 @@ _TABLE_ALL = ["ContactPoint", "RigidContact", "ContactTable"]
 from ._core import (  # noqa: F401
     Wheelset,
     Track,
+    Alignment,
     ContactGeometry,
     OnlineContact,
     GeometryCurves,
@@ -68,6 +69,7 @@ from ._plot import (  # noqa: F401
 _GEOMETRY_ALL = [
     "Wheelset",
     "Track",
+    "Alignment",
     "ContactGeometry",
     "OnlineContact",
     "GeometryCurves",

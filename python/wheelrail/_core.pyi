@@ -5,7 +5,7 @@ All quantities SI: m, rad, N, Pa; forces act on the wheel; creepages are
 """
 
 from os import PathLike
-from typing import Literal, Optional, Tuple, Union, final, overload
+from typing import Literal, Optional, Sequence, Tuple, Union, final, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -574,6 +574,7 @@ def _synthetic_table(
 __all__ += [
     "Wheelset",
     "Track",
+    "Alignment",
     "ContactGeometry",
     "OnlineContact",
     "GeometryCurves",
@@ -584,6 +585,29 @@ __all__ += [
     "geometry_curves",
     "equivalent_conicity",
 ]
+
+@final
+class Alignment:
+    """Track alignment along s [m]: straights, arcs, clothoid transitions with cant [rad]."""
+    @staticmethod
+    def straight() -> Alignment: ...
+    @staticmethod
+    def curve(radius: float, cant_angle: float = 0.0, transition: float = 0.0,
+              entry: float = 0.0, arc: float = ...,
+              direction: Literal["left", "right"] = "left") -> Alignment: ...
+    @staticmethod
+    def from_segments(segments: Sequence[dict]) -> Alignment: ...
+    @staticmethod
+    def balanced_cant(speed: float, radius: float, gravity: float = 9.81) -> float: ...
+    @property
+    def length(self) -> float: ...
+    # dicts: kind, length (and for arcs radius, direction, cant_angle)
+    @property
+    def segments(self) -> list[dict]: ...
+    @property
+    def segment_starts(self) -> list[float]: ...
+    # keys: curvature, curvature_rate, cant_angle, cant_rate, heading, x, y (n,)
+    def at(self, s: Union[float, ArrayLike]) -> dict: ...
 
 @final
 class Wheelset:

@@ -12,15 +12,17 @@
 //! Python never returns a stale geometry. `ContactGeometry(wheelset, track)` gives the same
 //! object explicitly; its methods are the module functions without the pair.
 //!
-//! Files: [`models`] (Wheelset, Track), [`contact_geometry`] (ContactGeometry, OnlineContact),
+//! Files: [`models`] (Wheelset, Track), [`alignment`] (Alignment), [`contact_geometry`] (ContactGeometry, OnlineContact),
 //! [`analysis`] (EquivalentConicity, GeometryCurves), [`shared`] (side names, limits, the cache);
 //! the module-level functions are here.
 
+mod alignment;
 mod analysis;
 mod contact_geometry;
 mod models;
 mod shared;
 
+pub use alignment::PyAlignment;
 use analysis::conicity;
 pub use analysis::{PyEquivalentConicity, PyGeometryCurves};
 pub use contact_geometry::{PyContactGeometry, PyOnlineContact};
@@ -156,6 +158,7 @@ fn equivalent_conicity(
 /// Adds the classes and functions to the module.
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyWheelset>()?;
+    m.add_class::<PyAlignment>()?;
     m.add_class::<PyTrack>()?;
     m.add_class::<PyContactGeometry>()?;
     m.add_class::<PyOnlineContact>()?;

@@ -315,8 +315,15 @@ def test_sim_contact_param_error_is_out_of_range():
 def _sigint_after(code: str, wait: float) -> tuple[int, str, float]:
     """Starts ``code`` in a child, sends SIGINT ``wait`` s after it printed "start", and returns
     (exit code, stderr, seconds from the signal to the exit)."""
+    # A process started in the background by a non-interactive shell ignores SIGINT, and its
+    # children inherit that (Python then installs no KeyboardInterrupt handler): the child
+    # sets the handler itself, so that the test checks the library, not how it was launched.
+    prelude = "import signal\nsignal.signal(signal.SIGINT, signal.default_int_handler)\n"
     p = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        [sys.executable, "-c", prelude + code],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
     )
     try:
         line = p.stdout.readline()

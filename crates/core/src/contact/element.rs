@@ -324,10 +324,7 @@ impl WheelsetContact {
                 self.points.clear();
                 if go_online && clamped {
                     // outside the table: its point is no guess at all
-                    self.stats.fallbacks += 1;
-                    self.search
-                        .wheel_contacts(side, frame, &mut self.points)
-                        .map_err(|e| wheel_err(side, e))?;
+                    self.fall_back_to_full_search(side, frame)?;
                 } else if go_online {
                     match self.params.hybrid.seeding {
                         Seeding::Table => self.table_seeded_online(
@@ -413,8 +410,7 @@ impl WheelsetContact {
         correct: bool,
     ) {
         for (i, p) in std::iter::once(primary).chain(second).enumerate() {
-            let mut sp = SurfaceParams::of(&p);
-            sp.x_rail += x;
+            let sp = seed(&p, x);
             if correct && i == 0 {
                 self.stats.tread_corrections += 1;
                 match self.search.refine(side, frame, &sp) {
@@ -439,13 +435,8 @@ impl WheelsetContact {
         let merge = self.params.search.merge_distance;
         let dx = x - self.previous_x;
         for i in 0..self.carried[self.current].points[k].len() {
-            let mut sp = SurfaceParams::of(&self.carried[self.current].points[k][i]);
-            sp.x_rail += dx;
-            if self
-                .points
-                .iter()
-                .any(|q| (q.s_wheel - sp.s_wheel).abs() < merge)
-            {
+            let sp = seed(&self.carried[self.current].points[k][i], dx);
+            if has_point_near(&self.points, sp.s_wheel, merge) {
                 continue; // already found from another seed
             }
             let found = self
@@ -475,22 +466,17 @@ impl WheelsetContact {
         let merge = self.params.search.merge_distance;
         let mut failed = false;
         for p in std::iter::once(primary).chain(second.filter(|_| with_second)) {
-            let mut sp = SurfaceParams::of(&p);
-            sp.x_rail += x;
+            let sp = seed(&p, x);
             match self.search.refine(side, frame, &sp) {
                 Ok((pt, _)) => push_unique(&mut self.points, pt, merge),
                 Err(_) => failed = true,
             }
         }
-        if !failed {
-            self.refine_previous(side, frame, x);
-        } else {
+        if failed {
             // a table seed led nowhere (e.g. near-conformal): search from scratch
-            self.stats.fallbacks += 1;
-            self.search
-                .wheel_contacts(side, frame, &mut self.points)
-                .map_err(|e| wheel_err(side, e))?;
+            return self.fall_back_to_full_search(side, frame);
         }
+        self.refine_previous(side, frame, x);
         Ok(())
     }
 
@@ -525,10 +511,7 @@ impl WheelsetContact {
         let mut failed = false;
         let table_seeds = std::iter::once(primary).chain(second.filter(|_| with_second));
         for p in table_seeds {
-            let mut sp = SurfaceParams::of(&p);
-            sp.x_rail += x;
-            let near =
-                |s: f64, pts: &WheelContacts| pts.iter().any(|q| (q.s_wheel - s).abs() < merge);
+            let sp = seed(&p, x);
             if let Some(q) = self
                 .points
                 .iter()
@@ -538,7 +521,7 @@ impl WheelsetContact {
                 continue;
             }
             if let Some(&(_, target)) = was_resolved.iter().find(|(seed, target)| {
-                (seed - sp.s_wheel).abs() < track && near(*target, &self.points)
+                (seed - sp.s_wheel).abs() < track && has_point_near(&self.points, *target, merge)
             }) {
                 let _ = resolved.try_push((sp.s_wheel, target));
                 continue;
@@ -556,22 +539,38 @@ impl WheelsetContact {
         if failed {
             // the seed led nowhere (e.g. far outside the table): search from scratch
             resolved.clear();
-            self.stats.fallbacks += 1;
-            self.search
-                .wheel_contacts(side, frame, &mut self.points)
-                .map_err(|e| wheel_err(side, e))?;
+            return self.fall_back_to_full_search(side, frame);
         }
         Ok(())
     }
+
+    /// The full on-line search of wheel `side` into the points, counted as a fallback of
+    /// the hybrid's seeded search.
+    fn fall_back_to_full_search(&mut self, side: Side, frame: &WheelsetFrame) -> Result<(), Error> {
+        self.stats.fallbacks += 1;
+        self.search
+            .wheel_contacts(side, frame, &mut self.points)
+            .map(|_| ())
+            .map_err(|e| wheel_err(side, e))
+    }
+}
+
+/// The surface parameters of `point` (a table or previous point) moved along the track by
+/// `dx` \[m\], as a Newton seed.
+fn seed(point: &ContactPoint, dx: f64) -> SurfaceParams {
+    let mut sp = SurfaceParams::of(point);
+    sp.x_rail += dx;
+    sp
+}
+
+/// Whether one of `points` lies within `merge` \[m\] of `s_wheel` along the wheel profile.
+fn has_point_near(points: &WheelContacts, s_wheel: f64, merge: f64) -> bool {
+    points.iter().any(|q| (q.s_wheel - s_wheel).abs() < merge)
 }
 
 /// Adds `pt` unless a point within `merge` on the wheel is there already or the list is full.
 fn push_unique(points: &mut WheelContacts, pt: ContactPoint, merge: f64) {
-    if !points.is_full()
-        && !points
-            .iter()
-            .any(|q| (q.s_wheel - pt.s_wheel).abs() < merge)
-    {
+    if !points.is_full() && !has_point_near(points, pt.s_wheel, merge) {
         points.push(pt);
     }
 }

@@ -11,8 +11,7 @@ use std::sync::Arc;
 use wheelrail_core::contact::{
     ContactForces, ContactMode, ContactParams, Seeding, Switching, TableExit, WheelsetContact,
 };
-use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset, WheelsetPose};
-use wheelrail_core::profile::builtin::{s1002, uic60};
+use wheelrail_core::geometry::{ContactGeometry, WheelsetPose};
 use wheelrail_core::search::newton::robust_contact;
 use wheelrail_core::search::rigid::RigidParams;
 use wheelrail_core::search::{SurfaceParams, WheelsetVelocity};
@@ -24,17 +23,9 @@ use wheelrail_core::{ElementError, Error, TableError};
 mod counting_alloc;
 use counting_alloc::count_allocs;
 
-fn geometry(gauge: f64) -> Arc<ContactGeometry> {
-    let ws = Wheelset::new(s1002(), 0.46, 1.360).unwrap();
-    let tr = Track::new(uic60(), gauge, 1.0 / 40.0).unwrap();
-    Arc::new(ContactGeometry::new(ws, tr).unwrap())
-}
-
-fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
-        .collect()
-}
+#[path = "support/s1002_uic60.rs"]
+mod s1002_uic60;
+use s1002_uic60::{geometry, linspace};
 
 /// A table over y = ±10 mm (41 nodes) x yaw = ±4 mrad (3 nodes).
 fn table(geom: &Arc<ContactGeometry>) -> Arc<ContactTable> {
@@ -82,6 +73,35 @@ fn walk(table: &ContactTable) -> Vec<WheelsetPose> {
             pose(table, 0.3 * i as f64, 0.001 + 0.008 * s, 0.002 * s, 20e-6)
         })
         .collect()
+}
+
+/// The geometry at standard gauge, its table and the walk onto the left flange.
+fn walk_setup() -> (Arc<ContactGeometry>, Arc<ContactTable>, Vec<WheelsetPose>) {
+    let geom = geometry(1.435);
+    let table = table(&geom);
+    let poses = walk(&table);
+    (geom, table, poses)
+}
+
+/// A hybrid element (default parameters) that has evaluated `poses` in order, and its
+/// last output.
+fn hybrid_walked(
+    geom: &Arc<ContactGeometry>,
+    table: &Arc<ContactTable>,
+    poses: &[WheelsetPose],
+) -> (WheelsetContact, ContactForces) {
+    let mut c = WheelsetContact::new(
+        ContactMode::Hybrid,
+        geom.clone(),
+        Some(table.clone()),
+        &ContactParams::default(),
+    )
+    .unwrap();
+    let mut out = ContactForces::default();
+    for p in poses {
+        c.evaluate(p, &velocity(), &mut out).unwrap();
+    }
+    (c, out)
 }
 
 fn params(seeding: Seeding, switching: Switching) -> ContactParams {
@@ -338,20 +358,8 @@ fn a_left_wheel_failure_after_the_right_wheel_leaves_no_trace() {
     // then fails. Crawling at 1 cm/s while sinking at 40 m/s gives the left flange (contact
     // angle ~60 deg) a lateral creepage of about 40 sin(60 deg) / 0.01 = 3.5e3, beyond
     // FASTSIM's range of 1e3, while the right tread (a few degrees) stays inside it.
-    let geom = geometry(1.435);
-    let table = table(&geom);
-    let poses = walk(&table);
-    let mut c = WheelsetContact::new(
-        ContactMode::Hybrid,
-        geom.clone(),
-        Some(table.clone()),
-        &ContactParams::default(),
-    )
-    .unwrap();
-    let mut out = ContactForces::default();
-    for p in &poses[..40] {
-        c.evaluate(p, &velocity(), &mut out).unwrap();
-    }
+    let (geom, table, poses) = walk_setup();
+    let (mut c, mut out) = hybrid_walked(&geom, &table, &poses[..40]);
     let flange = poses[40];
     c.evaluate(&flange, &velocity(), &mut out).unwrap();
     assert!(
@@ -385,20 +393,8 @@ fn a_left_wheel_failure_after_the_right_wheel_leaves_no_trace() {
 
 #[test]
 fn bad_input_is_named_and_leaves_the_element_as_it_was() {
-    let geom = geometry(1.435);
-    let table = table(&geom);
-    let poses = walk(&table);
-    let mut c = WheelsetContact::new(
-        ContactMode::Hybrid,
-        geom.clone(),
-        Some(table.clone()),
-        &ContactParams::default(),
-    )
-    .unwrap();
-    let mut out = ContactForces::default();
-    for p in &poses[..40] {
-        c.evaluate(p, &velocity(), &mut out).unwrap();
-    }
+    let (geom, table, poses) = walk_setup();
+    let (mut c, mut out) = hybrid_walked(&geom, &table, &poses[..40]);
     let seeds = c.seeds();
     let good = poses[40];
     let bad_poses = [

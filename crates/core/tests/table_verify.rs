@@ -9,25 +9,16 @@
 
 use std::sync::Arc;
 
-use wheelrail_core::geometry::{ContactGeometry, Track, Wheelset};
-use wheelrail_core::profile::builtin::{s1002, uic60};
+use wheelrail_core::geometry::ContactGeometry;
 use wheelrail_core::search::rigid::{RigidParams, RigidSolver};
 use wheelrail_core::table::{
     ContactTable, GenerateParams, NodeRecord, PointField, VERIFY_LENGTH_TOL,
 };
 use wheelrail_core::{Error, TableError};
 
-fn geometry(gauge: f64) -> Arc<ContactGeometry> {
-    let ws = Wheelset::new(s1002(), 0.46, 1.360).unwrap();
-    let tr = Track::new(uic60(), gauge, 1.0 / 40.0).unwrap();
-    Arc::new(ContactGeometry::new(ws, tr).unwrap())
-}
-
-fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
-        .collect()
-}
+#[path = "support/s1002_uic60.rs"]
+mod s1002_uic60;
+use s1002_uic60::{geometry, linspace};
 
 fn table(geom: &Arc<ContactGeometry>) -> ContactTable {
     ContactTable::generate_rigid(
